@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.22)
+project(vesvision VERSION 0.1.0 LANGUAGES C CXX)
+
+# vesvision: dynamic simulator of the electric solar wind sail (E-sail).
+# Layout: sim_node/ (physics core, environment, io, app), flight_node/, idl/, viewer_node/,
+# lua/, tests/, docs/ -- see docs/architecture.md.
+
+option(VES_BUILD_TESTS "Build the test suite (GoogleTest)" ON)
+option(VES_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
+option(VES_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(VES_SANITIZE_CORE_ONLY "With VES_SANITIZE: build only the physics core and its tests" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(VesDependencies)
+include(VesHelpers)
+
+if(VES_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Bitwise reproducibility: no value-changing floating-point contraction across builds.
+add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>)
+
+enable_testing()
+add_subdirectory(sim_node)
+if(NOT VES_SANITIZE_CORE_ONLY)
+  add_subdirectory(lua)
+  add_subdirectory(idl)
+  add_subdirectory(flight_node)
+  add_subdirectory(viewer_node)
+  add_subdirectory(sim_node/app)
+endif()
+if(VES_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

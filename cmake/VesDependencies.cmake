@@ -1,0 +1,55 @@
+# Finds every dependency of vesvision. A missing one stops configure with the Debian package
+# that provides it (scripts/install-deps installs them all).
+
+macro(ves_require found what debian_package)
+  if(NOT ${found})
+    message(FATAL_ERROR
+      "vesvision: ${what} not found. Install the Debian package '${debian_package}' "
+      "(apt-get install ${debian_package}) or run scripts/install-deps.")
+  endif()
+endmacro()
+
+find_package(PkgConfig QUIET)
+ves_require(PkgConfig_FOUND "pkg-config" "pkg-config")
+
+find_package(Threads REQUIRED)
+
+find_package(Eigen3 3.3 QUIET NO_MODULE)
+ves_require(Eigen3_FOUND "Eigen 3" "libeigen3-dev")
+
+find_package(OpenMP QUIET COMPONENTS CXX C)
+ves_require(OpenMP_CXX_FOUND "OpenMP" "libomp-dev (or a compiler with OpenMP support)")
+
+pkg_check_modules(LUA QUIET IMPORTED_TARGET lua5.4)
+ves_require(LUA_FOUND "Lua 5.4" "liblua5.4-dev")
+
+pkg_check_modules(NETCDF QUIET IMPORTED_TARGET netcdf)
+ves_require(NETCDF_FOUND "netCDF" "libnetcdf-dev")
+
+find_package(fastcdr QUIET)
+ves_require(fastcdr_FOUND "Fast CDR" "libfastcdr-dev")
+find_package(fastrtps QUIET)
+ves_require(fastrtps_FOUND "Fast DDS (fastrtps)" "libfastrtps-dev")
+find_program(FASTDDSGEN_EXECUTABLE fastddsgen)
+if(NOT FASTDDSGEN_EXECUTABLE)
+  set(FASTDDSGEN_FOUND FALSE)
+else()
+  set(FASTDDSGEN_FOUND TRUE)
+endif()
+ves_require(FASTDDSGEN_FOUND "fastddsgen" "fastddsgen")
+
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(OpenGL QUIET COMPONENTS OpenGL)
+ves_require(OPENGL_FOUND "OpenGL" "libgl-dev")
+ves_require(OPENGL_GLU_FOUND "GLU" "libglu1-mesa-dev")
+find_package(GLUT QUIET)
+ves_require(GLUT_FOUND "freeglut" "freeglut3-dev")
+
+if(VES_BUILD_TESTS)
+  find_package(GTest QUIET)
+  ves_require(GTest_FOUND "GoogleTest" "libgtest-dev")
+endif()
+if(VES_BENCHMARKS)
+  find_package(benchmark QUIET)
+  ves_require(benchmark_FOUND "Google Benchmark" "libbenchmark-dev")
+endif()

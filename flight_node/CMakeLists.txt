@@ -1,0 +1,1 @@
+# flight_node: filled in by its issue.

@@ -1,0 +1,1 @@
+# lua: filled in by its issue.

@@ -1,0 +1,1 @@
+# sim_node/app: filled in by its issue.

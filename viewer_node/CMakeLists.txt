@@ -1,0 +1,1 @@
+# viewer_node: filled in by its issue.
