@@ -18,10 +18,10 @@ class OdeSystem {
 
 // Work counters, with the meaning of Hairer's dop853 (NFCN, NSTEP, NACCPT, NREJCT).
 struct StepperCounters {
-  long n_function_evals = 0;   // NFCN
-  long n_steps = 0;            // NSTEP: all steps computed, accepted or rejected
-  long n_accepted = 0;         // NACCPT
-  long n_rejected = 0;         // NREJCT (rejections of the very first step not counted)
+  long n_function_evals = 0;  // NFCN
+  long n_steps = 0;           // NSTEP: all steps computed, accepted or rejected
+  long n_accepted = 0;        // NACCPT
+  long n_rejected = 0;        // NREJCT (rejections of the very first step not counted)
 };
 
 // Advances an OdeSystem in time. Implementations keep whatever they carry between calls (step
