@@ -1,0 +1,339 @@
+// See timeseries_writer.hpp and docs/output_files.md.
+#include "io/timeseries_writer.hpp"
+
+#include <netcdf.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include "io/netcdf_error.hpp"
+
+namespace ves::io {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+bool is_identifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  for (char c : s) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  }
+  return true;
+}
+
+// Units and long names go into one CSV header field: no separators, quotes or line breaks.
+bool is_csv_safe(const std::string& s) {
+  return s.find_first_of(",\"\n\r") == std::string::npos;
+}
+
+void append_number(std::string& out, double v) {
+  if (std::isnan(v)) {
+    out += "nan";
+    return;
+  }
+  char buf[32];
+  // Shortest representation that reads back to the same double (at most 17 digits).
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, res.ptr);
+}
+
+void put_text_attribute(int ncid, int varid, const char* name, const std::string& value,
+                        const std::string& path) {
+  check_netcdf(nc_put_att_text(ncid, varid, name, value.size(), value.c_str()),
+               std::string("nc_put_att_text(") + name + ")", path);
+}
+
+}  // namespace
+
+OutputFormat parse_output_format(const std::string& text) {
+  if (text == "csv") return OutputFormat::kCsv;
+  if (text == "netcdf") return OutputFormat::kNetcdf;
+  if (text == "both") return OutputFormat::kBoth;
+  throw std::invalid_argument("parse_output_format: '" + text +
+                              "' is not an output format (csv, netcdf or both)");
+}
+
+TimeSeriesWriter::TimeSeriesWriter(TimeSeriesOptions options, std::vector<TimeSeriesColumn> columns)
+    : options_(std::move(options)), columns_(std::move(columns)) {
+  const std::string who = "TimeSeriesWriter(" + options_.base_path + "): ";
+  if (options_.base_path.empty()) throw std::invalid_argument(who + "empty base path");
+  if (options_.flush_every < 1) {
+    throw std::invalid_argument(who + "flush_every = " + std::to_string(options_.flush_every) +
+                                " must be >= 1");
+  }
+  // Validate names, units and dimension sizes.
+  std::set<std::string> names = {"time"};
+  std::map<std::string, std::size_t> dims;
+  for (const auto& c : columns_) {
+    if (!is_identifier(c.name)) {
+      throw std::invalid_argument(who + "column name '" + c.name +
+                                  "' must be letters, digits and '_' (not starting with a digit)");
+    }
+    if (!names.insert(c.name).second) {
+      throw std::invalid_argument(who + "column name '" + c.name +
+                                  "' is used twice (or is 'time')");
+    }
+    if (c.units.empty() || !is_csv_safe(c.units) || !is_csv_safe(c.long_name)) {
+      throw std::invalid_argument(who + "column '" + c.name + "': units '" + c.units +
+                                  "' must be non-empty (\"1\" if dimensionless), and units and "
+                                  "long_name must not contain ',', '\"' or line breaks");
+    }
+    if (c.count > 0) {
+      if (!is_identifier(c.dimension) || c.dimension == "time") {
+        throw std::invalid_argument(who + "column '" + c.name + "': dimension name '" +
+                                    c.dimension + "' is not a valid name");
+      }
+      const auto it = dims.emplace(c.dimension, c.count).first;
+      if (it->second != c.count) {
+        throw std::invalid_argument(who + "column '" + c.name + "' has " + std::to_string(c.count) +
+                                    " values along '" + c.dimension + "', another column has " +
+                                    std::to_string(it->second));
+      }
+    }
+  }
+  for (const auto& d : dims) {
+    if (names.count(d.first)) {
+      throw std::invalid_argument(who + "dimension '" + d.first + "' clashes with a column name");
+    }
+  }
+  std::size_t n = 0;
+  for (const auto& c : columns_) {
+    offsets_.push_back(n);
+    n += c.count == 0 ? 1 : c.count;
+  }
+  staged_.assign(n, kNaN);
+  if (options_.format != OutputFormat::kNetcdf) open_csv();
+  try {
+    if (options_.format != OutputFormat::kCsv) open_netcdf();
+  } catch (...) {
+    if (csv_) std::fclose(csv_);
+    csv_ = nullptr;
+    throw;
+  }
+}
+
+TimeSeriesWriter::~TimeSeriesWriter() {
+  try {
+    close();
+  } catch (const std::exception& e) {
+    std::cerr << "vesvision: closing time series " << options_.base_path << ": " << e.what()
+              << "\n";
+  }
+}
+
+std::string TimeSeriesWriter::csv_path() const {
+  return options_.format == OutputFormat::kNetcdf ? std::string() : options_.base_path + ".csv";
+}
+
+std::string TimeSeriesWriter::netcdf_path() const {
+  return options_.format == OutputFormat::kCsv ? std::string() : options_.base_path + ".nc";
+}
+
+void TimeSeriesWriter::open_csv() {
+  const std::string path = csv_path();
+  csv_ = std::fopen(path.c_str(), "w");
+  if (!csv_) {
+    throw std::runtime_error("TimeSeriesWriter: cannot create '" + path +
+                             "': " + std::strerror(errno));
+  }
+  std::string header = "time [s]";
+  for (const auto& c : columns_) {
+    if (c.count == 0) {
+      header += "," + c.name + " [" + c.units + "]";
+    } else {
+      for (std::size_t i = 0; i < c.count; ++i) {
+        header += "," + c.name + "[" + std::to_string(i) + "] [" + c.units + "]";
+      }
+    }
+  }
+  header += "\n";
+  if (std::fwrite(header.data(), 1, header.size(), csv_) != header.size() ||
+      std::fflush(csv_) != 0) {
+    throw std::runtime_error("TimeSeriesWriter: writing '" + path + "': " + std::strerror(errno));
+  }
+}
+
+void TimeSeriesWriter::open_netcdf() {
+  const std::string path = netcdf_path();
+  check_netcdf(nc_create(path.c_str(), NC_NETCDF4 | NC_CLOBBER, &ncid_), "nc_create", path);
+  try {
+    int time_dim = -1;
+    check_netcdf(nc_def_dim(ncid_, "time", NC_UNLIMITED, &time_dim), "nc_def_dim(time)", path);
+    check_netcdf(nc_def_var(ncid_, "time", NC_DOUBLE, 1, &time_dim, &time_varid_),
+                 "nc_def_var(time)", path);
+    put_text_attribute(ncid_, time_varid_, "units", "s", path);
+    put_text_attribute(ncid_, time_varid_, "long_name", "simulation time since start", path);
+    put_text_attribute(ncid_, time_varid_, "standard_name", "time", path);
+    put_text_attribute(ncid_, time_varid_, "axis", "T", path);
+    check_netcdf(nc_def_var_fill(ncid_, time_varid_, NC_FILL, &kNaN), "nc_def_var_fill(time)",
+                 path);
+    const std::size_t time_chunk = 512;
+    check_netcdf(nc_def_var_chunking(ncid_, time_varid_, NC_CHUNKED, &time_chunk),
+                 "nc_def_var_chunking(time)", path);
+
+    // Vector dimensions, each with an integer coordinate variable 0..n-1.
+    std::map<std::string, int> dim_ids;
+    std::map<std::string, std::pair<int, std::size_t>> coord_vars;
+    for (const auto& c : columns_) {
+      if (c.count == 0 || dim_ids.count(c.dimension)) continue;
+      int dim = -1, var = -1;
+      check_netcdf(nc_def_dim(ncid_, c.dimension.c_str(), c.count, &dim),
+                   "nc_def_dim(" + c.dimension + ")", path);
+      check_netcdf(nc_def_var(ncid_, c.dimension.c_str(), NC_INT, 1, &dim, &var),
+                   "nc_def_var(" + c.dimension + ")", path);
+      put_text_attribute(ncid_, var, "long_name", c.dimension + " index (from 0)", path);
+      put_text_attribute(ncid_, var, "units", "1", path);
+      dim_ids[c.dimension] = dim;
+      coord_vars[c.dimension] = {var, c.count};
+    }
+    for (const auto& c : columns_) {
+      int dims[2] = {time_dim, c.count ? dim_ids[c.dimension] : -1};
+      int var = -1;
+      check_netcdf(nc_def_var(ncid_, c.name.c_str(), NC_DOUBLE, c.count ? 2 : 1, dims, &var),
+                   "nc_def_var(" + c.name + ")", path);
+      // About 4 KiB per chunk: small enough that a flush after every record stays cheap.
+      const std::size_t width = c.count ? c.count : 1;
+      const std::size_t chunks[2] = {std::max<std::size_t>(1, 512 / width), width};
+      check_netcdf(nc_def_var_chunking(ncid_, var, NC_CHUNKED, chunks),
+                   "nc_def_var_chunking(" + c.name + ")", path);
+      check_netcdf(nc_def_var_fill(ncid_, var, NC_FILL, &kNaN), "nc_def_var_fill(" + c.name + ")",
+                   path);
+      put_text_attribute(ncid_, var, "long_name", c.long_name.empty() ? c.name : c.long_name, path);
+      put_text_attribute(ncid_, var, "units", c.units, path);
+      varids_.push_back(var);
+    }
+    put_text_attribute(ncid_, NC_GLOBAL, "Conventions", "CF-1.8", path);
+    put_text_attribute(ncid_, NC_GLOBAL, "source", "vesvision", path);
+    if (!options_.title.empty())
+      put_text_attribute(ncid_, NC_GLOBAL, "title", options_.title, path);
+    for (const auto& a : options_.attributes) {
+      put_text_attribute(ncid_, NC_GLOBAL, a.first.c_str(), a.second, path);
+    }
+    check_netcdf(nc_enddef(ncid_), "nc_enddef", path);
+    for (const auto& cv : coord_vars) {
+      std::vector<int> index(cv.second.second);
+      for (std::size_t i = 0; i < index.size(); ++i) index[i] = static_cast<int>(i);
+      check_netcdf(nc_put_var_int(ncid_, cv.second.first, index.data()),
+                   "nc_put_var_int(" + cv.first + ")", path);
+    }
+    check_netcdf(nc_sync(ncid_), "nc_sync", path);
+  } catch (...) {
+    nc_close(ncid_);
+    ncid_ = -1;
+    throw;
+  }
+}
+
+std::size_t TimeSeriesWriter::column(const std::string& name) const {
+  for (std::size_t i = 0; i < columns_.size(); ++i) {
+    if (columns_[i].name == name) return i;
+  }
+  std::string list;
+  for (const auto& c : columns_) list += (list.empty() ? "" : ", ") + c.name;
+  throw std::invalid_argument("TimeSeriesWriter::column: no column '" + name +
+                              "' (columns: " + list + ")");
+}
+
+void TimeSeriesWriter::set(std::size_t col, double value) {
+  if (col >= columns_.size() || columns_[col].count != 0) {
+    throw std::invalid_argument(
+        "TimeSeriesWriter::set(" + std::to_string(col) + ", double): " +
+        (col >= columns_.size()
+             ? "no such column"
+             : "column '" + columns_[col].name + "' is a vector; pass all its values"));
+  }
+  staged_[offsets_[col]] = value;
+}
+
+void TimeSeriesWriter::set(std::size_t col, const double* values, std::size_t count) {
+  if (col >= columns_.size()) {
+    throw std::invalid_argument("TimeSeriesWriter::set(" + std::to_string(col) +
+                                ", values): no such column");
+  }
+  const std::size_t expected = columns_[col].count == 0 ? 1 : columns_[col].count;
+  if (count != expected) {
+    throw std::invalid_argument("TimeSeriesWriter::set: column '" + columns_[col].name +
+                                "' takes " + std::to_string(expected) + " values, got " +
+                                std::to_string(count));
+  }
+  std::copy(values, values + count, staged_.begin() + static_cast<std::ptrdiff_t>(offsets_[col]));
+}
+
+void TimeSeriesWriter::write_record(double time_s) {
+  const std::string who = "TimeSeriesWriter::write_record(" + options_.base_path + "): ";
+  if (closed_) throw std::logic_error(who + "the writer is closed");
+  if (!std::isfinite(time_s) || (records_ > 0 && !(time_s > last_time_))) {
+    throw std::invalid_argument(who + "time " + std::to_string(time_s) +
+                                " s must be finite and after the previous record (" +
+                                std::to_string(last_time_) + " s)");
+  }
+  if (csv_) {
+    csv_line_.clear();
+    append_number(csv_line_, time_s);
+    for (double v : staged_) {
+      csv_line_ += ',';
+      append_number(csv_line_, v);
+    }
+    csv_line_ += '\n';
+    // One fwrite per record: a reader sees whole lines (a partial last line only if the process
+    // dies inside the write system call).
+    if (std::fwrite(csv_line_.data(), 1, csv_line_.size(), csv_) != csv_line_.size()) {
+      throw std::runtime_error(who + "writing '" + csv_path() + "': " + std::strerror(errno));
+    }
+  }
+  if (ncid_ >= 0) {
+    const std::string path = netcdf_path();
+    for (std::size_t c = 0; c < columns_.size(); ++c) {
+      const std::size_t start[2] = {records_, 0};
+      const std::size_t count[2] = {1, columns_[c].count ? columns_[c].count : 1};
+      check_netcdf(nc_put_vara_double(ncid_, varids_[c], start, count, &staged_[offsets_[c]]),
+                   "nc_put_vara_double(" + columns_[c].name + ")", path);
+    }
+    const std::size_t start = records_;
+    check_netcdf(nc_put_var1_double(ncid_, time_varid_, &start, &time_s), "nc_put_var1(time)",
+                 path);
+  }
+  ++records_;
+  last_time_ = time_s;
+  std::fill(staged_.begin(), staged_.end(), kNaN);
+  if (records_ % static_cast<std::size_t>(options_.flush_every) == 0) flush();
+}
+
+void TimeSeriesWriter::flush() {
+  if (closed_) return;
+  if (csv_ && std::fflush(csv_) != 0) {
+    throw std::runtime_error("TimeSeriesWriter::flush: '" + csv_path() +
+                             "': " + std::strerror(errno));
+  }
+  if (ncid_ >= 0) check_netcdf(nc_sync(ncid_), "nc_sync", netcdf_path());
+}
+
+void TimeSeriesWriter::close() {
+  if (closed_) return;
+  closed_ = true;
+  std::string error;
+  if (csv_) {
+    if (std::fclose(csv_) != 0) error = "closing '" + csv_path() + "': " + std::strerror(errno);
+    csv_ = nullptr;
+  }
+  if (ncid_ >= 0) {
+    const int status = nc_close(ncid_);
+    ncid_ = -1;
+    if (status != NC_NOERR && error.empty()) {
+      error = "nc_close on '" + netcdf_path() + "': " + nc_strerror(status);
+    }
+  }
+  if (!error.empty()) throw std::runtime_error("TimeSeriesWriter::close: " + error);
+}
+
+}  // namespace ves::io
