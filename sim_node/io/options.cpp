@@ -281,6 +281,17 @@ std::vector<OptionSpec> build_registry() {
                    "extra reels); reeling out stops when the reel is empty",
                    el, ">= 0 and <= reel_capacity", non_negative()));
 
+  // Added: solar wind data.
+  r.push_back(make("omni_dir", &S::omni_dir, "", "",
+                   "Folder of the OMNI omni_minYYYY.asc files for realsw=true (empty: "
+                   "$VES_OMNI_DIR, else ~/.local/share/vesvision/omni; scripts/download-omni "
+                   "fills it)",
+                   el));
+  r.push_back(make("fill_missing_years", &S::fill_missing_years, "false", "",
+                   "With realsw=true: continue past the downloaded years with synthetic solar "
+                   "wind of the same statistics (flagged as filled) instead of stopping",
+                   el));
+
   // Added: output.
   r.push_back(make("dt_output", &S::dt_output, "10", "s",
                    "Interval of simulated time between time-series records", out, "> 0",

@@ -107,6 +107,8 @@ struct SimOptions {
   double reel_stored_init{};    // [m] tether length on each main reel at t = 0
   double resistivity{};         // [Ohm m] electric resistivity of the wire material
   double wire_heat_capacity{};  // [J/(kg K)] specific heat capacity of the wire material
+  std::string omni_dir;         // folder of the OMNI yearly files ("" -> $VES_OMNI_DIR, ...)
+  bool fill_missing_years{};    // continue past the data with synthetic wind
   double dt_output{};           // [s] interval of the time-series output
   std::string output;           // output file base name (".csv" / ".nc" appended)
   std::string output_format;    // csv | netcdf | both

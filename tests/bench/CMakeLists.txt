@@ -2,6 +2,6 @@
 file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 if(srcs)
   add_executable(ves_bench ${srcs})
-  target_link_libraries(ves_bench PRIVATE ves_physics benchmark::benchmark benchmark::benchmark_main)
+  target_link_libraries(ves_bench PRIVATE ves_physics ves_environment ves_io benchmark::benchmark benchmark::benchmark_main)
   ves_target_warnings(ves_bench)
 endif()

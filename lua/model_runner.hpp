@@ -1,0 +1,104 @@
+// The model runner of VESVISION-v3: loads a Lua model script, runs it, then steps the bodies
+// engine every dt (vesPeriodicTask before each integration) until tmax, with built-in output,
+// keypress delivery, dump/restore, clean ends on SIGINT/SIGTERM and blow-up handling.
+// `sim_node --model FILE.lua ...` calls run_model_main(); its options are in model_usage() and
+// docs/lua_api.md.
+#pragma once
+
+#include <iosfwd>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "vesvision_lua.hpp"
+
+struct lua_State;
+
+namespace ves::io {
+class TimeSeriesWriter;
+}
+
+namespace ves::lua {
+
+struct RunOptions {
+  std::string model_path;                     // the script
+  std::optional<double> tmax_s;               // --tmax: overrides the script's vesSetParams tmax
+  std::string output_path;                    // --output: built-in time series ("" = none)
+  std::string output_format;                  // csv | netcdf | both; "" = from the file extension
+  std::vector<std::string> output_bodies;     // --output-bodies: global names or ids; empty = all
+  std::vector<std::string> output_forces;     // --output-forces: global names (tension columns)
+  std::optional<double> output_interval_s;    // --output-interval; default: dt
+  std::string restore_path;                   // --restore: vesRestoreState after the script ran
+  std::string dump_path;                      // --dump: state at the end (also after a signal)
+  std::string blowup_dump_path;               // --blowup-dump; default MODEL_blowup.nc
+  std::vector<std::pair<double, char>> keys;  // --key T:K: key K delivered at the tick >= T
+  bool quiet = false;                         // --quiet: no progress/summary lines
+};
+
+// Exit statuses of run() / run_model_main().
+enum RunStatus : int {
+  kRunOk = 0,
+  kRunScriptError = 1,  // syntax/runtime error of the script, bad option values
+  kRunUsageError = 2,   // bad command line
+  kRunBlowUp = 3,       // NaN / step size underflow; the last good state was dumped
+  // 128 + signal number after SIGINT / SIGTERM
+};
+
+class ModelRunner {
+ public:
+  explicit ModelRunner(std::ostream& log);
+  ~ModelRunner();
+  ModelRunner(const ModelRunner&) = delete;
+  ModelRunner& operator=(const ModelRunner&) = delete;
+
+  // Runs a script's main chunk (it defines the model). Throws ScriptError
+  // ("FILE:LINE: message" + traceback) on a syntax or runtime error.
+  void load_file(const std::string& path);
+  void load_string(const std::string& code, const std::string& chunk_name);
+
+  // Seed Table 4: calls the script's vesKeypressHandler(key, t) if defined and returns its
+  // boolean (true: the script used the key); false if there is none. ScriptError on a Lua error
+  // or a non-boolean result.
+  bool keypress(char key, double t);
+  // keypress(), then, if the script did not use the key, the built-in bindings: 'q' or ESC
+  // ends the run. Returns whether anything used the key.
+  bool handle_key(char key);
+
+  // The whole run (load, optional restore, loop, output, final dump); prints errors to the log
+  // and returns a RunStatus (or 128 + signal).
+  int run(const RunOptions& options);
+
+  // Stepping for hosts and tests: one engine step, or steps until time() >= t_end_s.
+  void step();
+  void run_until(double t_end_s);
+
+  void dump_state(const std::string& path) const;
+  void restore_state(const std::string& path);
+
+  void request_stop() { stop_requested_ = true; }
+  bool stop_requested() const { return stop_requested_; }
+
+  BodiesEngine& engine() { return context_->engine; }
+  ModelContext& context() { return *context_; }
+  lua_State* lua() { return L_; }
+  // Closes the Lua state (its open files are flushed and closed). Idempotent.
+  void close();
+
+ private:
+  std::ostream& log_;
+  std::unique_ptr<ModelContext> context_;
+  lua_State* L_ = nullptr;
+  bool stop_requested_ = false;
+};
+
+// The command-line options (also printed by --help).
+std::string model_usage(const char* program);
+// Parses argv (everything after the program name; "--model" may be omitted before FILE).
+// Returns false and fills *error on bad input.
+bool parse_run_options(int argc, char** argv, RunOptions* options, std::string* error);
+// `sim_node --model FILE.lua [options]`: parses, runs, returns the exit status.
+int run_model_main(int argc, char** argv);
+
+}  // namespace ves::lua
