@@ -1,1 +1,41 @@
-# flight_node: filled in by its issue.
+# flight_node: the Table 2 C API (include/vesflight.h), its runner, the example algorithms and
+# the flight_node program. Builds on its own: C99 + Fast DDS, no physics.
+
+# The C API and the runner (no DDS): also linked into sim_node for in-process (free) runs.
+add_library(ves_flight_api STATIC src/flight_api.cpp src/flight_runner.cpp
+                                  src/algorithm_registry.cpp)
+set_target_properties(ves_flight_api PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(ves_flight_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                                 ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(ves_flight_api PUBLIC ves_messages ${CMAKE_DL_LIBS})
+ves_target_warnings(ves_flight_api)
+
+# Example algorithms: plain C99, -Wall -Wextra -pedantic -Werror. Each is built twice:
+#   libves_algo_<name>.so   for `flight_node --algorithm path/libves_algo_<name>.so`
+#   built in                with its entry points renamed to ves_builtin_<name>_init/_step
+# -ffp-contract=off as for C++: built-in, plugin and sim_node copies give bitwise equal results.
+set(VES_FLIGHT_C_FLAGS -std=c99 -Wall -Wextra -pedantic -Werror -ffp-contract=off)
+set(VES_BUILTIN_ALGORITHMS constant_voltage spin_control)
+set(builtin_objects)
+foreach(algo ${VES_BUILTIN_ALGORITHMS})
+  set(src ${CMAKE_CURRENT_SOURCE_DIR}/algorithms/${algo}.c)
+  add_library(ves_algo_${algo} MODULE ${src})
+  target_include_directories(ves_algo_${algo} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_compile_options(ves_algo_${algo} PRIVATE ${VES_FLIGHT_C_FLAGS})
+  target_link_libraries(ves_algo_${algo} PRIVATE m)
+  add_library(ves_algo_${algo}_builtin OBJECT ${src})
+  set_target_properties(ves_algo_${algo}_builtin PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(ves_algo_${algo}_builtin PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_compile_options(ves_algo_${algo}_builtin PRIVATE ${VES_FLIGHT_C_FLAGS})
+  target_compile_definitions(ves_algo_${algo}_builtin PRIVATE
+    flight_init=ves_builtin_${algo}_init flight_step=ves_builtin_${algo}_step)
+  list(APPEND builtin_objects $<TARGET_OBJECTS:ves_algo_${algo}_builtin>)
+endforeach()
+target_sources(ves_flight_api PRIVATE ${builtin_objects})
+target_link_libraries(ves_flight_api PUBLIC m)
+
+# The program. ENABLE_EXPORTS: a dlopen'ed algorithm resolves the C API from the executable.
+add_executable(flight_node src/flight_node_main.cpp)
+target_link_libraries(flight_node PRIVATE ves_flight_api ves_dds)
+set_target_properties(flight_node PROPERTIES ENABLE_EXPORTS ON)
+ves_target_warnings(flight_node)

@@ -1,0 +1,185 @@
+/*
+ * spin_control.c -- an example E-sail flight algorithm that
+ *   1. holds the spin rate with the Remote Unit thrusters (set_thrust_scalar), using the spin
+ *      rate estimated from successive camera tip directions, and
+ *   2. damps the tethers' out-of-plane oscillations by modulating each tether's voltage through
+ *      its potentiometer (set_resistance).
+ *
+ * Spin rate. Between ticks the tip direction u_w of tether w turns by the angle
+ *   dphi_w = atan2((u_prev x u) . n, u_prev . u)
+ * about the spin axis n (estimated once from the mean of u_prev x u, then kept as a sign
+ * reference), so omega_w = dphi_w / dt. The target is the rate measured at the first estimate
+ * (or SC_TARGET_SPIN_PERIOD_S if positive). Each Remote Unit thruster pushes with
+ *   F_w = -(m_eff / tau) L_w (omega_w - omega_target),   |F_w| <= SC_MAX_THRUST_N,
+ * i.e. the torque F_w L_w changes the tether's angular momentum m_eff L_w^2 omega_w with time
+ * constant tau. Using each tether's own rate also damps in-plane (leading/trailing) swinging.
+ *
+ * Voltage damping. The solar wind pushes every tether along the wind, with a force roughly
+ * proportional to the tether's voltage (Janhunen 2009: dF/dz ~ (V0 - V1)). Let s_w = u_w . n be
+ * the tip's out-of-plane displacement and v_w = ds_w/dt - <ds/dt> its velocity relative to the
+ * common coning motion; sigma = sign(v_sw . n) is the wind's side. A tether moving downwind
+ * (sigma v_w > 0) gets a larger potentiometer drop (lower voltage, less push) and one moving
+ * upwind a smaller drop, so the wind does negative work on the oscillation:
+ *   dV_w = SC_BASE_DROP_FRACTION V_gun (1 + SC_DAMP_GAIN clamp(sigma v_w / v_ref, -1, 1)),
+ * v_ref = omega_target SC_DAMP_REF_ANGLE: linear (viscous-like) below an oscillation amplitude
+ * of SC_DAMP_REF_ANGLE, saturated above.
+ * The resistance follows from the tether current estimated as I_w = potdrop_w / R_w(previous).
+ * Turning and inclined-thrust modes are not implemented by this example.
+ */
+#include <math.h>
+
+#include "vesflight.h"
+
+#define SC_MAX_TETHERS 256
+#define SC_GUN_VOLTAGE_V 20e3          /* [V] */
+#define SC_GUN_CURRENT_A 0.02          /* [A] (20 kV x 20 mA = 400 W, the power limit) */
+#define SC_EFFECTIVE_TIP_MASS_KG 0.35  /* Remote Unit + a share of the tether [kg] */
+#define SC_SPIN_TIME_CONSTANT_S 2000.0 /* tau of the spin-rate loop [s] */
+#define SC_MAX_THRUST_N 0.01           /* Remote Unit thruster limit [N] */
+#define SC_TARGET_SPIN_PERIOD_S 0.0    /* > 0: hold this period; else the initial rate [s] */
+#define SC_BASE_DROP_FRACTION 0.25     /* nominal potentiometer drop / gun voltage [-] */
+#define SC_DAMP_GAIN 0.9               /* relative drop modulation [-], below 1 */
+#define SC_DAMP_REF_ANGLE 0.01         /* out-of-plane amplitude of full modulation [rad] */
+#define SC_INITIAL_RESISTANCE_OHM 1e7  /* before the tether current is known [Ohm] */
+
+static int sc_nw;
+static int sc_have_prev;
+static int sc_have_axis;
+static double sc_axis[3];
+static double sc_omega_target;  /* [rad/s] */
+static double sc_gun_voltage_V; /* actually set [V] */
+static double sc_prev_tip[SC_MAX_TETHERS][3];
+static double sc_prev_offplane[SC_MAX_TETHERS];
+static double sc_resistance_Ohm[SC_MAX_TETHERS];
+
+static double sc_dot(const double a[3], const double b[3]) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static void sc_cross(const double a[3], const double b[3], double out[3]) {
+  out[0] = a[1] * b[2] - a[2] * b[1];
+  out[1] = a[2] * b[0] - a[0] * b[2];
+  out[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+static double sc_clamp(double x, double lo, double hi) {
+  return x < lo ? lo : (x > hi ? hi : x);
+}
+
+void flight_init(void) {
+  double current_A = SC_GUN_CURRENT_A;
+  int w;
+  sc_gun_voltage_V = SC_GUN_VOLTAGE_V;
+  sc_nw = ves_get_tether_count();
+  if (sc_nw > SC_MAX_TETHERS) {
+    write_message("spin_control: too many tethers, only the first 256 are controlled");
+    sc_nw = SC_MAX_TETHERS;
+  }
+  sc_have_prev = 0;
+  sc_have_axis = 0;
+  sc_omega_target = 0.0;
+  set_gun_CV(&current_A, &sc_gun_voltage_V);
+  for (w = 0; w < sc_nw; ++w) {
+    sc_resistance_Ohm[w] = SC_INITIAL_RESISTANCE_OHM;
+    set_resistance(w, &sc_resistance_Ohm[w]);
+  }
+  write_message("spin_control: holding the spin rate, damping by tether voltages");
+}
+
+void flight_step(void) {
+  const double dt_s = ves_get_dt_flightalgo();
+  double tip[SC_MAX_TETHERS][3];
+  double omega[SC_MAX_TETHERS];  /* [rad/s] per tether */
+  double offvel[SC_MAX_TETHERS]; /* [1/s] out-of-plane velocity of u . n */
+  double mean_cross[3] = {0.0, 0.0, 0.0};
+  double mean_offvel = 0.0, wind_side, v_ref;
+  double n_sw, v_sw[3];
+  int w, valid = 1;
+
+  for (w = 0; w < sc_nw; ++w)
+    if (get_tether_tip_direction(w, &tip[w][0], &tip[w][1], &tip[w][2]) != VES_OK) valid = 0;
+  if (!valid || !(dt_s > 0.0)) return;
+  if (!sc_have_prev) {
+    for (w = 0; w < sc_nw; ++w) {
+      sc_prev_tip[w][0] = tip[w][0];
+      sc_prev_tip[w][1] = tip[w][1];
+      sc_prev_tip[w][2] = tip[w][2];
+    }
+    sc_have_prev = 1;
+    return;
+  }
+
+  /* Spin axis: the mean rotation of the tip directions over one tick (fixed afterwards). */
+  if (!sc_have_axis) {
+    double norm;
+    for (w = 0; w < sc_nw; ++w) {
+      double c[3];
+      sc_cross(sc_prev_tip[w], tip[w], c);
+      mean_cross[0] += c[0];
+      mean_cross[1] += c[1];
+      mean_cross[2] += c[2];
+    }
+    norm = sqrt(sc_dot(mean_cross, mean_cross));
+    if (!(norm > 0.0)) return; /* not spinning yet */
+    sc_axis[0] = mean_cross[0] / norm;
+    sc_axis[1] = mean_cross[1] / norm;
+    sc_axis[2] = mean_cross[2] / norm;
+    sc_have_axis = 1;
+    for (w = 0; w < sc_nw; ++w) sc_prev_offplane[w] = sc_dot(sc_prev_tip[w], sc_axis);
+  }
+
+  /* Per-tether spin rate and out-of-plane velocity. */
+  for (w = 0; w < sc_nw; ++w) {
+    double c[3], offplane;
+    sc_cross(sc_prev_tip[w], tip[w], c);
+    omega[w] = atan2(sc_dot(c, sc_axis), sc_dot(sc_prev_tip[w], tip[w])) / dt_s;
+    offplane = sc_dot(tip[w], sc_axis);
+    offvel[w] = (offplane - sc_prev_offplane[w]) / dt_s;
+    sc_prev_offplane[w] = offplane;
+    mean_offvel += offvel[w];
+  }
+  mean_offvel /= sc_nw;
+  for (w = 0; w < sc_nw; ++w) offvel[w] -= mean_offvel;
+
+  if (sc_omega_target == 0.0) {
+    double mean_omega = 0.0;
+    for (w = 0; w < sc_nw; ++w) mean_omega += omega[w];
+    mean_omega /= sc_nw;
+    sc_omega_target =
+        SC_TARGET_SPIN_PERIOD_S > 0.0 ? 6.283185307179586 / SC_TARGET_SPIN_PERIOD_S : mean_omega;
+  }
+
+  /* 1. Spin-rate hold by the Remote Unit thrusters. */
+  for (w = 0; w < sc_nw; ++w) {
+    const double length_m = get_tether_outlet_length(w);
+    double thrust_N;
+    if (!(length_m > 0.0)) continue;
+    thrust_N = -(SC_EFFECTIVE_TIP_MASS_KG / SC_SPIN_TIME_CONSTANT_S) * length_m *
+               (omega[w] - sc_omega_target);
+    set_thrust_scalar(w, sc_clamp(thrust_N, -SC_MAX_THRUST_N, SC_MAX_THRUST_N));
+  }
+
+  /* 2. Out-of-plane damping by the potentiometers. */
+  v_ref = fabs(sc_omega_target) * SC_DAMP_REF_ANGLE;
+  wind_side = 1.0;
+  if (get_solar_wind(&n_sw, &v_sw[0], &v_sw[1], &v_sw[2]) == VES_OK)
+    wind_side = sc_dot(v_sw, sc_axis) >= 0.0 ? 1.0 : -1.0;
+  for (w = 0; w < sc_nw; ++w) {
+    const double potdrop_V = get_potdrop(w);
+    double x = 0.0, drop_V;
+    if (v_ref > 0.0) x = sc_clamp(wind_side * offvel[w] / v_ref, -1.0, 1.0);
+    drop_V = SC_BASE_DROP_FRACTION * sc_gun_voltage_V * (1.0 + SC_DAMP_GAIN * x);
+    /* Tether current from the last setting; unknown (no drop) -> keep the resistance. */
+    if (potdrop_V > 0.0 && sc_resistance_Ohm[w] > 0.0) {
+      const double current_A = potdrop_V / sc_resistance_Ohm[w];
+      sc_resistance_Ohm[w] = drop_V / current_A;
+    }
+    set_resistance(w, &sc_resistance_Ohm[w]);
+  }
+
+  for (w = 0; w < sc_nw; ++w) {
+    sc_prev_tip[w][0] = tip[w][0];
+    sc_prev_tip[w][1] = tip[w][1];
+    sc_prev_tip[w][2] = tip[w][2];
+  }
+}

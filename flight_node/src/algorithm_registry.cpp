@@ -1,0 +1,70 @@
+// Built-in algorithm table and the dlopen loader (algorithm_registry.hpp).
+#include "algorithm_registry.hpp"
+
+#include <dlfcn.h>
+
+#include <stdexcept>
+
+// The built-in copies of flight_node/algorithms/*.c are compiled with their entry points
+// renamed (flight_node/CMakeLists.txt), so several can live in one program.
+extern "C" {
+void ves_builtin_constant_voltage_init(void);
+void ves_builtin_constant_voltage_step(void);
+void ves_builtin_spin_control_init(void);
+void ves_builtin_spin_control_step(void);
+}
+
+namespace ves::flight {
+
+namespace {
+
+std::vector<Algorithm> builtins() {
+  return {
+      {"constant_voltage", &ves_builtin_constant_voltage_init, &ves_builtin_constant_voltage_step},
+      {"spin_control", &ves_builtin_spin_control_init, &ves_builtin_spin_control_step},
+  };
+}
+
+bool looks_like_path(const std::string& s) {
+  return s.find('/') != std::string::npos ||
+         (s.size() > 3 && s.compare(s.size() - 3, 3, ".so") == 0);
+}
+
+}  // namespace
+
+std::vector<std::string> builtin_algorithm_names() {
+  std::vector<std::string> names;
+  for (const auto& a : builtins()) names.push_back(a.name);
+  return names;
+}
+
+Algorithm find_algorithm(const std::string& name_or_path) {
+  if (!looks_like_path(name_or_path)) {
+    for (const auto& a : builtins())
+      if (a.name == name_or_path) return a;
+    std::string known;
+    for (const auto& n : builtin_algorithm_names()) known += (known.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("ves::flight::find_algorithm: no built-in algorithm '" +
+                                name_or_path + "' (built in: " + known +
+                                "; or give a path to a shared library)");
+  }
+  void* handle = ::dlopen(name_or_path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (handle == nullptr) {
+    const char* why = ::dlerror();
+    throw std::invalid_argument("ves::flight::find_algorithm: cannot load '" + name_or_path +
+                                "': " + (why != nullptr ? why : "unknown dlopen error"));
+  }
+  Algorithm a;
+  a.name = name_or_path;
+  // POSIX: a data pointer from dlsym converts to a function pointer.
+  a.step = reinterpret_cast<void (*)(void)>(::dlsym(handle, "flight_step"));
+  a.init = reinterpret_cast<void (*)(void)>(::dlsym(handle, "flight_init"));
+  if (a.step == nullptr) {
+    ::dlclose(handle);
+    throw std::invalid_argument("ves::flight::find_algorithm: '" + name_or_path +
+                                "' does not export flight_step()");
+  }
+  return a;  // the handle stays open: the algorithm's code must outlive every runner
+}
+
+}  // namespace ves::flight

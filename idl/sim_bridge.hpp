@@ -1,0 +1,88 @@
+// SimBridge: the physics server's side of the co-simulation (used by sim_node/app).
+//
+// Lock-step: publish_sensors(Sensors{k}) then wait_actuators(k, timeout) before advancing.
+// Real time: publish_sensors() every tick and poll_actuators() for the newest answer.
+// The bridge stamps every Sensors sample with this run's run_id and ignores Actuators of other
+// runs and of other ticks, so a restarted flight node or an old history can never be applied.
+// It never clamps: the sim applies ves::clamp_* (hardware_clamp.hpp) to what it receives.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dds_node.hpp"
+#include "messages.hpp"
+
+namespace ves::dds {
+
+class SimBridge {
+ public:
+  enum class WaitResult {
+    kReceived,    // Actuators{k} arrived
+    kTimeout,     // nothing for tick k within the timeout (a flight node may still be alive)
+    kFlightLost,  // no live flight node (it never came, was killed or exited) and no answer
+    kStopped,     // stop() was called
+  };
+
+  // Creates the participant and every endpoint of the sim. Throws like Participant.
+  explicit SimBridge(const DdsConfig& config);
+  ~SimBridge();
+  SimBridge(const SimBridge&) = delete;
+  SimBridge& operator=(const SimBridge&) = delete;
+
+  std::uint64_t run_id() const { return run_id_; }
+  const DdsConfig& config() const;
+
+  // Hardware limits (transient-local: a flight node that joins later gets them).
+  void publish_limits(const HardwareLimitsData& limits);
+  // Sensors{k}; the run_id is set by the bridge.
+  void publish_sensors(const SensorsData& sensors);
+
+  // Lock-step: waits until Actuators{tick} of this run arrives (true -> `out`), the timeout
+  // passes, or no flight node is alive any more. Older/other answers are discarded.
+  // `lost_grace` is how long to keep waiting with no live flight node before kFlightLost
+  // (covers a flight node that is starting up).
+  WaitResult wait_actuators(std::uint64_t tick, Millis timeout, ActuatorsData& out,
+                            Millis lost_grace = Millis(0));
+  // Real time: the newest Actuators of this run received since the last call (true), if any.
+  bool poll_actuators(ActuatorsData& out);
+
+  // Blocks until a flight node's Actuators writer is matched and alive, or the timeout passes.
+  bool wait_for_flight_node(Millis timeout);
+  // A flight node is matched and asserting liveliness (lease 1 s, vesvision_qos.xml).
+  bool flight_node_alive();
+  int flight_nodes_matched();
+  // Flight nodes that died or left since the start (liveliness lost or unmatched events).
+  int flight_node_losses();
+  // Matched readers of Sensors (a flight node has subscribed).
+  int sensors_readers_matched();
+
+  void publish_scene(const SceneData& scene);  // best effort; the caller decimates the rate
+  void publish_event(const EventData& event);
+  void publish_status(const StatusData& status);  // role "sim" is filled in if empty
+  // Every UserRequest received since the last call, in arrival order.
+  std::vector<UserRequestData> take_user_requests();
+
+  // Makes a blocking wait return kStopped (safe from another thread; not from a signal handler,
+  // use request_stop_flag() there).
+  void stop() { stop_.store(true); }
+  std::atomic<bool>& request_stop_flag() { return stop_; }
+  // Actuators samples ignored because they belonged to another run or tick.
+  std::uint64_t discarded_actuators() const { return discarded_; }
+
+ private:
+  void republish_limits_on_new_reader();
+  struct Endpoints;
+  std::unique_ptr<Endpoints> ep_;
+  std::uint64_t run_id_ = 0;
+  HardwareLimitsData limits_;
+  bool have_limits_ = false;
+  int sensors_readers_seen_ = 0;
+  std::atomic<bool> stop_{false};
+  std::uint64_t discarded_ = 0;
+};
+
+}  // namespace ves::dds

@@ -1,0 +1,36 @@
+# Multi-process system tests of the DDS layer: fake_sim (a SimBridge test program) drives the
+# real flight_node. Every test has its own domain id and a unique partition (fake_sim's pid).
+add_executable(fake_sim fake_sim.cpp)
+add_dependencies(fake_sim flight_node ves_test_echo_algorithm ves_algo_spin_control)
+target_link_libraries(fake_sim PRIVATE ves_dds ves_flight_api)
+ves_target_warnings(fake_sim)
+
+add_library(ves_test_echo_algorithm MODULE echo_algorithm.c)
+target_include_directories(ves_test_echo_algorithm PRIVATE ${PROJECT_SOURCE_DIR}/flight_node/include)
+target_compile_options(ves_test_echo_algorithm PRIVATE -std=c99 -Wall -Wextra -pedantic -Werror)
+target_link_libraries(ves_test_echo_algorithm PRIVATE m)
+
+set(flight $<TARGET_FILE:flight_node> --quiet --algorithm $<TARGET_FILE:ves_test_echo_algorithm>)
+add_test(NAME system_lockstep_sim_first
+         COMMAND fake_sim --domain 181 --ticks 300 --flight-after-ms 1000 -- ${flight})
+add_test(NAME system_lockstep_flight_first
+         COMMAND fake_sim --domain 182 --ticks 300 --flight-first-ms 1500 -- ${flight})
+add_test(NAME system_flight_killed
+         COMMAND fake_sim --domain 183 --ticks 100 --kill-flight-at 50 -- ${flight})
+add_test(NAME system_sim_killed
+         COMMAND fake_sim --domain 184 --kill-sim-at 50 --check none -- ${flight})
+add_test(NAME system_lockstep_spin_control_shm
+         COMMAND fake_sim --domain 185 --ticks 2000 --nw 12 --check inprocess:spin_control
+                 --profile ves_shm --
+                 $<TARGET_FILE:flight_node> --quiet --algorithm spin_control)
+# The shared-library copy of spin_control (dlopen) against the built-in copy in-process.
+add_test(NAME system_lockstep_spin_control_plugin
+         COMMAND fake_sim --domain 186 --ticks 500 --nw 8 --check inprocess:spin_control --
+                 $<TARGET_FILE:flight_node> --quiet --algorithm $<TARGET_FILE:ves_algo_spin_control>)
+add_test(NAME system_flight_node_usage COMMAND flight_node --domain 999)
+set_tests_properties(system_flight_node_usage PROPERTIES WILL_FAIL TRUE)
+set_tests_properties(system_lockstep_sim_first system_lockstep_flight_first system_flight_killed
+                     system_sim_killed system_lockstep_spin_control_shm
+                     system_lockstep_spin_control_plugin system_flight_node_usage
+                     PROPERTIES LABELS system TIMEOUT 120)
+

@@ -1,0 +1,357 @@
+// fake_sim: a stand-in physics server for the multi-process system tests of the DDS layer.
+//
+// It publishes HardwareLimits and synthetic Sensors{k} in lock-step through ves::dds::SimBridge,
+// spawns flight_node (fork/exec) before or after itself, and checks the Actuators it gets back:
+// one answer per tick, tick numbers, command contents (tests/system/echo_algorithm.c) and the
+// clamping from the limits. Fault modes: kill the flight node mid-run (the bridge must notice
+// through liveliness and time out cleanly) or kill the sim (flight_node must exit with code 3).
+// --bench prints the lock-step round-trip latency per tick. Exit code 0: every check passed.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "algorithm_registry.hpp"
+#include "flight_runner.hpp"
+#include "hardware_clamp.hpp"
+#include "sim_bridge.hpp"
+
+namespace {
+
+using ves::dds::Clock;
+using ves::dds::Millis;
+using ves::dds::SimBridge;
+
+struct Options {
+  ves::dds::DdsConfig dds;
+  int ticks = 300;
+  int nw = 4;
+  int timeout_ms = 10000;           // per tick
+  std::string check = "echo";       // echo | none | inprocess:<algorithm>
+  std::vector<std::string> flight;  // flight_node command line (after --)
+  int flight_first_ms = -1;         // spawn flight, wait, then start the sim
+  int flight_after_ms = -1;         // start the sim, wait, then spawn flight
+  int kill_flight_at = -1;          // SIGKILL flight after this tick
+  int kill_sim_at = -1;             // SIGKILL the sim (a child) after this tick
+  bool bench = false;
+};
+
+int failures = 0;
+#define CHECK(cond, ...)                          \
+  do {                                            \
+    if (!(cond)) {                                \
+      ++failures;                                 \
+      if (failures <= 20) {                       \
+        std::fprintf(stderr, "fake_sim: FAIL: "); \
+        std::fprintf(stderr, __VA_ARGS__);        \
+        std::fprintf(stderr, "\n");               \
+      }                                           \
+    }                                             \
+  } while (0)
+
+ves::HardwareLimitsData make_limits(int nw) {
+  ves::HardwareLimitsData limits;  // Table 1 defaults
+  limits.nw = nw;
+  limits.dt_flightalgo_s = 5.0;
+  return limits;
+}
+
+// Synthetic sensors: tips rotating about +x with a 2500 s period, known tensions.
+ves::SensorsData make_sensors(std::uint64_t k, int nw, double dt_s) {
+  ves::SensorsData s;
+  s.tick = k;
+  s.time_s = static_cast<double>(k) * dt_s;
+  const double omega = 2 * M_PI / 2500.0;
+  for (int w = 0; w < nw; ++w) {
+    ves::TetherSensorData t;
+    const double phi = omega * s.time_s + 2 * M_PI * w / nw;
+    // A small out-of-plane wobble so that control algorithms have something to act on.
+    const double wobble = 0.01 * std::sin(0.7 * phi + w);
+    const double c = std::sqrt(1 - wobble * wobble);
+    t.tip_direction = {wobble, c * std::cos(phi), c * std::sin(phi)};
+    t.root_direction = t.tip_direction;
+    t.root_tension_N = 100.0 + static_cast<double>(k) + 0.5 * w;
+    t.potdrop_V = 1000.0 + 10.0 * std::sin(0.1 * static_cast<double>(k) + w);
+    t.outlet_length_m = 20e3;
+    t.remaining_length_m = 1e3;
+    s.tethers.push_back(t);
+  }
+  s.scpot_V = 20e3;
+  s.plasma_density_m3 = 7.3e6;
+  s.ion_density_m3 = 7.3e6;
+  s.ion_velocity_m_s = {400e3, 0, 0};
+  return s;
+}
+
+void check_echo(const ves::ActuatorsData& a, const ves::SensorsData& s,
+                const ves::HardwareLimitsData& limits) {
+  const int nw = limits.nw;
+  CHECK(a.tick == s.tick, "tick %llu answered as %llu", (unsigned long long)s.tick,
+        (unsigned long long)a.tick);
+  const auto gun = ves::clamp_gun(limits, 0.05, 50e3);
+  CHECK(a.gun_set && a.gun_current_A == gun.current_A && a.gun_voltage_V == gun.voltage_V &&
+            gun.voltage_V == limits.gun_maxvoltage_V,
+        "tick %llu: gun %g A %g V, expected the clamped %g A %g V", (unsigned long long)s.tick,
+        a.gun_current_A, a.gun_voltage_V, gun.current_A, gun.voltage_V);
+  CHECK(static_cast<int>(a.commands.size()) == nw + 2, "tick %llu: %zu commands, expected %d",
+        (unsigned long long)s.tick, a.commands.size(), nw + 2);
+  if (static_cast<int>(a.commands.size()) != nw + 2) return;
+  CHECK(a.commands[0].kind == ves::CommandKind::kResistance && a.commands[0].tether == 0 &&
+            a.commands[0].arg0 == limits.max_resistance_Ohm,
+        "tick %llu: first command is not set_resistance(0, max)", (unsigned long long)s.tick);
+  for (int w = 0; w < nw; ++w) {
+    const auto& c = a.commands[static_cast<std::size_t>(w + 1)];
+    CHECK(c.kind == ves::CommandKind::kThrustScalar && c.tether == w &&
+              c.arg0 == s.tethers[static_cast<std::size_t>(w)].root_tension_N,
+          "tick %llu: thrust command %d wrong", (unsigned long long)s.tick, w);
+  }
+  const auto& m = a.commands.back();
+  const std::string expected = "tick " + std::to_string(s.tick);
+  CHECK(m.kind == ves::CommandKind::kWriteMessage && m.text == expected,
+        "tick %llu: message '%s', expected '%s'", (unsigned long long)s.tick, m.text.c_str(),
+        expected.c_str());
+}
+
+pid_t spawn(const std::vector<std::string>& command) {
+  std::vector<char*> argv;
+  for (const auto& a : command) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execv(argv[0], argv.data());
+    std::fprintf(stderr, "fake_sim: cannot exec %s: %s\n", argv[0], std::strerror(errno));
+    ::_exit(127);
+  }
+  return pid;
+}
+
+// Waits for a child up to timeout; returns its exit code, or -1 (still running: killed).
+int wait_child(pid_t pid, Millis timeout) {
+  const auto deadline = Clock::now() + timeout;
+  int status = 0;
+  while (Clock::now() < deadline) {
+    const pid_t r = ::waitpid(pid, &status, WNOHANG);
+    if (r == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    std::this_thread::sleep_for(Millis(20));
+  }
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, &status, 0);
+  return -1;
+}
+
+std::vector<std::string> flight_command(const Options& o) {
+  std::vector<std::string> c = o.flight;
+  c.insert(c.end(), {"--domain", std::to_string(o.dds.domain_id), "--partition", o.dds.partition,
+                     "--profile", o.dds.profile});
+  return c;
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const auto i = static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5);
+  return v[std::min(i, v.size() - 1)];
+}
+
+// The lock-step sim loop. progress_fd >= 0: write each finished tick there (kill-sim mode).
+int run_sim(const Options& o, pid_t& flight_pid, int progress_fd) {
+  SimBridge bridge(o.dds);
+  const auto limits = make_limits(o.nw);
+  bridge.publish_limits(limits);
+  std::printf("fake_sim: waiting for flight_node on domain %d (partition '%s') ...\n",
+              o.dds.domain_id, o.dds.partition.c_str());
+  std::fflush(stdout);
+  if (o.flight_after_ms >= 0 && !o.flight.empty()) {
+    std::this_thread::sleep_for(Millis(o.flight_after_ms));
+    flight_pid = spawn(flight_command(o));
+  }
+  std::vector<double> latency_ms;
+  // --check inprocess:<algorithm>: the same algorithm run here must give identical commands.
+  std::unique_ptr<ves::flight::FlightRunner> reference;
+  if (o.check.rfind("inprocess:", 0) == 0) {
+    reference = std::make_unique<ves::flight::FlightRunner>(
+        ves::flight::find_algorithm(o.check.substr(10)));
+    reference->set_limits(limits);
+  }
+  const auto start = Clock::now();
+  for (int k = 0; k < o.ticks; ++k) {
+    const auto sensors = make_sensors(static_cast<std::uint64_t>(k), o.nw, limits.dt_flightalgo_s);
+    const auto t0 = Clock::now();
+    bridge.publish_sensors(sensors);
+    ves::ActuatorsData actuators;
+    // Before the first answer the flight node may still be starting: a long grace.
+    const Millis grace = k == 0 ? Millis(o.timeout_ms) : Millis(0);
+    const auto result = bridge.wait_actuators(static_cast<std::uint64_t>(k), Millis(o.timeout_ms),
+                                              actuators, grace);
+    const auto t1 = Clock::now();
+    if (k == o.kill_flight_at + 1 && o.kill_flight_at >= 0) {
+      // The flight node was killed after tick k-1: expect a clean loss within the lease.
+      const double waited_s = std::chrono::duration<double>(t1 - t0).count();
+      std::printf(
+          "fake_sim: flight node killed; wait for tick %d returned %s after %.2f s, "
+          "alive=%d losses=%d\n",
+          k, result == SimBridge::WaitResult::kFlightLost ? "FlightLost" : "other", waited_s,
+          bridge.flight_node_alive() ? 1 : 0, bridge.flight_node_losses());
+      CHECK(result == SimBridge::WaitResult::kFlightLost, "killed flight node not noticed");
+      CHECK(waited_s < 0.5 * o.timeout_ms * 1e-3 && waited_s < 4.0,
+            "loss noticed only after %.2f s", waited_s);
+      CHECK(!bridge.flight_node_alive(), "flight node still reported alive");
+      // A second wait times out cleanly too (no crash, no hang).
+      const auto again =
+          bridge.wait_actuators(static_cast<std::uint64_t>(k), Millis(200), actuators);
+      CHECK(again != SimBridge::WaitResult::kReceived, "answer from a dead flight node");
+      return failures == 0 ? 0 : 1;
+    }
+    if (result != SimBridge::WaitResult::kReceived) {
+      CHECK(false,
+            "tick %d: no Actuators (%s); actuators writers matched %d, alive %d, sensors "
+            "readers matched %d, discarded %llu",
+            k, result == SimBridge::WaitResult::kTimeout ? "timeout" : "flight lost",
+            bridge.flight_nodes_matched(), bridge.flight_node_alive() ? 1 : 0,
+            bridge.sensors_readers_matched(),
+            static_cast<unsigned long long>(bridge.discarded_actuators()));
+      return 1;
+    }
+    if (k > 0) latency_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    if (o.check == "echo") check_echo(actuators, sensors, limits);
+    if (reference) {
+      // Bitwise: operator== compares every double with ==.
+      const auto& expected = reference->step(sensors);
+      CHECK(expected == actuators, "tick %d: DDS commands differ from the in-process run", k);
+      CHECK(!actuators.commands.empty() || k < 2, "tick %d: no commands at all", k);
+    }
+    if (k == o.kill_flight_at && flight_pid > 0) {
+      ::kill(flight_pid, SIGKILL);
+      ::waitpid(flight_pid, nullptr, 0);
+      flight_pid = -1;
+    }
+    if (progress_fd >= 0) {
+      const int tick = k;
+      if (::write(progress_fd, &tick, sizeof tick) != static_cast<ssize_t>(sizeof tick)) return 1;
+    }
+  }
+  const double total_s = std::chrono::duration<double>(Clock::now() - start).count();
+  ves::StatusData status;
+  status.node = "fake_sim";
+  status.state = "finished";
+  status.time_s = o.ticks * limits.dt_flightalgo_s;
+  bridge.publish_status(status);
+  std::this_thread::sleep_for(Millis(200));  // let the final status reach the flight node
+  std::printf("fake_sim: %d ticks in %.3f s, %llu stale answers discarded\n", o.ticks, total_s,
+              static_cast<unsigned long long>(bridge.discarded_actuators()));
+  if (o.bench || o.ticks >= 100)
+    std::printf(
+        "fake_sim: lock-step round trip per tick: median %.3f ms, p99 %.3f ms, max %.3f "
+        "ms (%zu ticks, %d tethers)\n",
+        percentile(latency_ms, 0.5), percentile(latency_ms, 0.99), percentile(latency_ms, 1.0),
+        latency_ms.size(), o.nw);
+  return failures == 0 ? 0 : 1;
+}
+
+int run_kill_sim(const Options& o) {
+  int fds[2];
+  if (::pipe(fds) != 0) return 1;
+  const pid_t sim = ::fork();
+  if (sim == 0) {  // the sim (creates its own participant after the fork)
+    ::close(fds[0]);
+    Options so = o;
+    so.ticks = 1000000;
+    so.check = "none";
+    pid_t none = -1;
+    so.flight_after_ms = -1;
+    ::_exit(run_sim(so, none, fds[1]));
+  }
+  ::close(fds[1]);
+  const pid_t flight = spawn(flight_command(o));
+  int tick = -1;
+  while (tick < o.kill_sim_at) {
+    if (::read(fds[0], &tick, sizeof tick) != static_cast<ssize_t>(sizeof tick)) break;
+  }
+  CHECK(tick == o.kill_sim_at, "the sim did not reach tick %d", o.kill_sim_at);
+  ::kill(sim, SIGKILL);
+  ::waitpid(sim, nullptr, 0);
+  const auto t0 = Clock::now();
+  const int code = wait_child(flight, Millis(15000));
+  const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+  std::printf("fake_sim: sim killed at tick %d; flight_node exited with code %d after %.2f s\n",
+              tick, code, s);
+  CHECK(code == 3, "flight_node exit code %d, expected 3 (sim lost)", code);
+  return failures == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  o.dds.node_name = "fake_sim";
+  o.dds.partition = "ves_test_" + std::to_string(::getpid());
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "fake_sim: %s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--domain")
+      o.dds.domain_id = std::atoi(next().c_str());
+    else if (a == "--partition")
+      o.dds.partition = next();
+    else if (a == "--profile")
+      o.dds.profile = next();
+    else if (a == "--ticks")
+      o.ticks = std::atoi(next().c_str());
+    else if (a == "--nw")
+      o.nw = std::atoi(next().c_str());
+    else if (a == "--timeout-ms")
+      o.timeout_ms = std::atoi(next().c_str());
+    else if (a == "--check")
+      o.check = next();
+    else if (a == "--flight-first-ms")
+      o.flight_first_ms = std::atoi(next().c_str());
+    else if (a == "--flight-after-ms")
+      o.flight_after_ms = std::atoi(next().c_str());
+    else if (a == "--kill-flight-at")
+      o.kill_flight_at = std::atoi(next().c_str());
+    else if (a == "--kill-sim-at")
+      o.kill_sim_at = std::atoi(next().c_str());
+    else if (a == "--bench")
+      o.bench = true;
+    else if (a == "--") {
+      for (++i; i < argc; ++i) o.flight.emplace_back(argv[i]);
+    } else {
+      std::fprintf(stderr, "fake_sim: unknown option %s\n", a.c_str());
+      return 2;
+    }
+  }
+  try {
+    if (o.kill_sim_at >= 0) return run_kill_sim(o);
+    pid_t flight = -1;
+    if (!o.flight.empty() && o.flight_after_ms < 0) {
+      flight = spawn(flight_command(o));
+      if (o.flight_first_ms > 0) std::this_thread::sleep_for(Millis(o.flight_first_ms));
+    }
+    int code = run_sim(o, flight, -1);
+    if (flight > 0) {
+      const int flight_code = wait_child(flight, Millis(10000));
+      std::printf("fake_sim: flight_node exited with code %d\n", flight_code);
+      CHECK(flight_code == 0, "flight_node exit code %d, expected 0 (sim finished)", flight_code);
+      if (failures != 0) code = 1;
+    }
+    return code;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fake_sim: %s\n", e.what());
+    return 1;
+  }
+}
