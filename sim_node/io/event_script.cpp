@@ -1,0 +1,673 @@
+#include "io/event_script.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <system_error>
+
+namespace ves::io {
+
+namespace {
+
+// ---- the table of event names -------------------------------------------------------------
+
+// How the arguments after the name are read.
+enum class ArgShape {
+  kNone,              // stop
+  kKeyChar,           // key CHAR
+  kMessageText,       // message "TEXT"
+  kOnOff,             // request damping on|off
+  kTurningMode,       // request turning -2..+2
+  kNumbers,           // N finite numbers
+  kTetherAndNumbers,  // tether index W, then N finite numbers
+};
+
+struct EventSpec {
+  EventKind kind;
+  const char* name;  // as written in scripts ("request turning" for the requests)
+  ArgShape shape;
+  int numbers;           // count of numbers (kNumbers, kTetherAndNumbers)
+  const char* usage;     // the arguments, for error messages
+  const char* api_name;  // the seed Table 2 function this mirrors, "" if none
+};
+
+const EventSpec kSpecs[] = {
+    {EventKind::kKey, "key", ArgShape::kKeyChar, 0, "CHAR", ""},
+    {EventKind::kCutTether, "cut_tether", ArgShape::kTetherAndNumbers, 0, "W", "tether0_cut"},
+    {EventKind::kRequestDamping, "request damping", ArgShape::kOnOff, 0, "on|off",
+     "damping_mode_requested"},
+    {EventKind::kRequestTurning, "request turning", ArgShape::kTurningMode, 0, "-2|-1|0|+1|+2",
+     "turning_mode_requested"},
+    {EventKind::kRequestInclinedThrust, "request inclined_thrust", ArgShape::kOnOff, 0, "on|off",
+     "inclined_thrust_maximisation_mode_requested"},
+    {EventKind::kMessage, "message", ArgShape::kMessageText, 0, "\"TEXT\"", "write_message"},
+    {EventKind::kReelSpeed, "reel_speed", ArgShape::kTetherAndNumbers, 2,
+     "W SPEED[m/s] TRANSITION_TIME[s]", "set_reel_speed"},
+    {EventKind::kAuxReelSpeed, "aux_reel_speed", ArgShape::kTetherAndNumbers, 2,
+     "W SPEED[m/s] TRANSITION_TIME[s]", "set_auxreel_speed"},
+    {EventKind::kExtraReelSpeed, "extra_reel_speed", ArgShape::kTetherAndNumbers, 2,
+     "W SPEED[m/s] TRANSITION_TIME[s]", "set_extrareel_speed"},
+    {EventKind::kChangeLength, "change_length", ArgShape::kTetherAndNumbers, 2,
+     "W DL[m] DURATION[s]", "change_tether_length"},
+    {EventKind::kChangeExtraLength, "change_extra_length", ArgShape::kTetherAndNumbers, 2,
+     "W DL[m] DURATION[s]", "change_extratether_length"},
+    {EventKind::kGun, "gun", ArgShape::kNumbers, 2, "CURRENT[A] VOLTAGE[V]", "set_gun_CV"},
+    {EventKind::kResistance, "resistance", ArgShape::kTetherAndNumbers, 1, "W R[Ohm]",
+     "set_resistance"},
+    {EventKind::kThrustScalar, "thrust_scalar", ArgShape::kTetherAndNumbers, 1, "W F[N]",
+     "set_thrust_scalar"},
+    {EventKind::kThrustVector, "thrust_vector", ArgShape::kTetherAndNumbers, 3,
+     "W FX[N] FY[N] FZ[N]", "set_thrust_vector"},
+    {EventKind::kAdditionalForce, "additional_force", ArgShape::kNumbers, 1, "DFDS[N/m]",
+     "set_additional_force"},
+    {EventKind::kStop, "stop", ArgShape::kNone, 0, "", ""},
+};
+
+const EventSpec& spec_of(EventKind kind) {
+  for (const EventSpec& s : kSpecs) {
+    if (s.kind == kind) return s;
+  }
+  throw std::logic_error("event_script: no spec for an EventKind");  // table incomplete
+}
+
+constexpr const char* kRequestWord = "request";
+
+// Levenshtein distance, for "did you mean" suggestions.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string nearest(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+  for (const std::string& c : candidates) {
+    const std::size_t d = edit_distance(word, c);
+    if (d < best_distance) {
+      best_distance = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+// The words that may follow the time ("request" stands for all the requests), and the words
+// that may follow "request".
+std::vector<std::string> top_level_names() {
+  std::vector<std::string> names;
+  for (const EventSpec& s : kSpecs) {
+    const std::string name = s.name;
+    const std::string first = name.substr(0, name.find(' '));
+    if (std::find(names.begin(), names.end(), first) == names.end()) names.push_back(first);
+  }
+  return names;
+}
+
+std::vector<std::string> request_names() {
+  std::vector<std::string> names;
+  const std::string prefix = std::string(kRequestWord) + " ";
+  for (const EventSpec& s : kSpecs) {
+    const std::string name = s.name;
+    if (name.compare(0, prefix.size(), prefix) == 0) names.push_back(name.substr(prefix.size()));
+  }
+  return names;
+}
+
+// The n-th word of a usage string ("W SPEED[m/s] ..." -> "SPEED[m/s]" for n = 1).
+std::string usage_word(const std::string& usage, std::size_t n) {
+  std::istringstream words(usage);
+  std::string word;
+  for (std::size_t k = 0; words >> word; ++k) {
+    if (k == n) return word;
+  }
+  return "";
+}
+
+std::string join(const std::vector<std::string>& words) {
+  std::string out;
+  for (const std::string& w : words) out += (out.empty() ? "" : ", ") + w;
+  return out;
+}
+
+// ---- number formatting and parsing ---------------------------------------------------------
+
+// Shortest text that reads back to the same double.
+std::string format_number(double x) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), x);
+  return std::string(buffer, result.ptr);
+}
+
+// A whole token as a double (locale-independent; one optional leading '+' or '-'). Returns
+// false when the token is not a number; "nan" and "inf" are numbers here (callers check
+// finiteness so that the message can say "not finite").
+bool read_double(const std::string& token, double& out) {
+  const char* begin = token.data();
+  const char* end = begin + token.size();
+  if (begin != end && *begin == '+') {
+    ++begin;
+    if (begin != end && (*begin == '+' || *begin == '-')) return false;  // "+-5"
+  }
+  const auto result = std::from_chars(begin, end, out);
+  return begin != end && result.ec == std::errc() && result.ptr == end;
+}
+
+std::string quote(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// ---- tokens ---------------------------------------------------------------------------------
+
+struct Token {
+  std::string text;
+  bool quoted = false;
+};
+
+// One line split into words; '#' outside quotes starts a comment; "..." is one word with \" and
+// \\ escapes. Throws std::invalid_argument with the reason on a malformed line.
+std::vector<Token> tokenize(const std::string& line) {
+  std::vector<Token> tokens;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    const char c = line[i];
+    if (c == ' ' || c == '\t') {
+      ++i;
+      continue;
+    }
+    if (c == '#') break;
+    Token token;
+    if (c == '"') {
+      token.quoted = true;
+      bool closed = false;
+      for (++i; i < line.size(); ++i) {
+        if (line[i] == '\\') {
+          if (i + 1 == line.size()) break;
+          token.text += line[++i];
+        } else if (line[i] == '"') {
+          closed = true;
+          ++i;
+          break;
+        } else {
+          token.text += line[i];
+        }
+      }
+      if (!closed) throw std::invalid_argument("unterminated string (a '\"' is missing)");
+      if (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '#')
+        throw std::invalid_argument("no space after the closing '\"'");
+    } else {
+      while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '#') {
+        if (line[i] == '"')
+          throw std::invalid_argument("'\"' inside the word '" + token.text +
+                                      "...' (quote the whole word)");
+        token.text += line[i++];
+      }
+    }
+    tokens.push_back(std::move(token));
+  }
+  return tokens;
+}
+
+// ---- one line -------------------------------------------------------------------------------
+
+// The parts of one line; static functions that throw std::invalid_argument with the reason.
+struct LineParser {
+  [[noreturn]] static void fail(const std::string& reason) { throw std::invalid_argument(reason); }
+
+  // A time [s]: seconds ("600", "3.6e3") or H:MM:SS[.s] ("1:30:00").
+  static double parse_time_value(const std::string& text, const std::string& token) {
+    double seconds = 0;
+    if (text.find(':') == std::string::npos) {
+      if (!read_double(text, seconds)) fail("'" + token + "' is not a time");
+    } else {
+      // H:MM:SS with whole hours and minutes, minutes and seconds below 60.
+      const std::size_t c1 = text.find(':');
+      const std::size_t c2 = text.find(':', c1 + 1);
+      if (c2 == std::string::npos || text.find(':', c2 + 1) != std::string::npos)
+        fail("'" + token + "' is not a time: use seconds or H:MM:SS");
+      const std::string h = text.substr(0, c1), m = text.substr(c1 + 1, c2 - c1 - 1),
+                        s = text.substr(c2 + 1);
+      const auto whole = [](const std::string& w) {
+        return !w.empty() &&
+               std::all_of(w.begin(), w.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+      };
+      double sec = 0;
+      if (!whole(h) || !whole(m) || m.size() != 2 || s.empty() || s[0] < '0' || s[0] > '9' ||
+          !read_double(s, sec))
+        fail("'" + token + "' is not a time: use seconds or H:MM:SS");
+      const double hours = std::stod(h), minutes = std::stod(m);
+      if (minutes >= 60 || !(sec < 60))
+        fail("'" + token + "': minutes and seconds must be below 60");
+      seconds = hours * 3600.0 + minutes * 60.0 + sec;
+    }
+    if (!std::isfinite(seconds)) fail("time '" + token + "' is not finite");
+    if (seconds < 0) fail("time '" + token + "' is negative");
+    return seconds;
+  }
+
+  static double parse_finite(const std::string& text, const std::string& what) {
+    double x = 0;
+    if (!read_double(text, x)) fail(what + ": '" + text + "' is not a number");
+    if (!std::isfinite(x)) fail(what + ": '" + text + "' is not finite");
+    return x;
+  }
+
+  static std::int32_t parse_tether(const std::string& text) {
+    long long w = 0;
+    const char* begin = text.data();
+    const char* end = begin + text.size();
+    if (begin != end && *begin == '+') ++begin;
+    const auto result = std::from_chars(begin, end, w);
+    if (result.ec != std::errc() || result.ptr != end) {
+      double x = 0;
+      if (read_double(text, x)) fail("tether index '" + text + "' is not a whole number");
+      fail("tether index '" + text + "' is not a number");
+    }
+    if (w < 0) fail("tether index " + text + " is negative (tethers are numbered from 0)");
+    if (w > std::numeric_limits<std::int32_t>::max())
+      fail("tether index " + text + " is too large");
+    return static_cast<std::int32_t>(w);
+  }
+
+  // Reads the arguments tokens[first..] of `spec` into `event`.
+  static void parse_arguments(const EventSpec& spec, const std::vector<Token>& tokens,
+                              std::size_t first, Event& event) {
+    const std::size_t given = tokens.size() - first;
+    std::size_t expected = 1;
+    switch (spec.shape) {
+      case ArgShape::kNone:
+        expected = 0;
+        break;
+      case ArgShape::kNumbers:
+        expected = static_cast<std::size_t>(spec.numbers);
+        break;
+      case ArgShape::kTetherAndNumbers:
+        expected = 1 + static_cast<std::size_t>(spec.numbers);
+        break;
+      default:
+        break;
+    }
+    if (given != expected) {
+      std::string reason = std::string(spec.name) + " takes " + std::to_string(expected) +
+                           (expected == 1 ? " argument" : " arguments");
+      if (expected > 0) reason += " (" + std::string(spec.usage) + ")";
+      reason += ", got " + std::to_string(given);
+      if (spec.shape == ArgShape::kMessageText && given > 1)
+        reason += " (put the text in double quotes)";
+      fail(reason);
+    }
+    const std::string name = spec.name;
+    switch (spec.shape) {
+      case ArgShape::kNone:
+        break;
+      case ArgShape::kKeyChar: {
+        const Token& t = tokens[first];
+        if (!t.quoted && t.text == "space") {
+          event.text = " ";
+        } else if (t.text.size() == 1 && static_cast<unsigned char>(t.text[0]) >= 32 &&
+                   static_cast<unsigned char>(t.text[0]) < 127) {
+          event.text = t.text;
+        } else if (!t.quoted && find_key_binding(t.text) != nullptr) {
+          fail("key '" + t.text +
+               "' is a viewer-only special key; scripts send one printable character");
+        } else {
+          fail("key takes one printable character (or the word space), got '" + t.text +
+               "'; quote '#' and '\"' as \"#\" and \"\\\"\"");
+        }
+        break;
+      }
+      case ArgShape::kMessageText: {
+        event.text = tokens[first].text;
+        if (event.text.size() > kMaxEventMessageBytes)
+          fail("message is " + std::to_string(event.text.size()) + " bytes long; at most " +
+               std::to_string(kMaxEventMessageBytes) + " are shown");
+        break;
+      }
+      case ArgShape::kOnOff: {
+        const std::string& v = tokens[first].text;
+        if (v == "on") {
+          event.value[0] = 1;
+        } else if (v == "off") {
+          event.value[0] = 0;
+        } else {
+          fail(name + " takes on or off, got '" + v + "'");
+        }
+        break;
+      }
+      case ArgShape::kTurningMode: {
+        const std::string& v = tokens[first].text;
+        static const char* const kModes[] = {"-2", "-1", "0", "+1", "+2", "1", "2", "+0", "-0"};
+        if (std::find_if(std::begin(kModes), std::end(kModes),
+                         [&v](const char* m) { return v == m; }) == std::end(kModes))
+          fail(name + " takes -2, -1, 0, +1 or +2 (-2/+2 reverse/Y-directed, -1/+1 " +
+               "reverse/X-directed, 0 none), got '" + v + "'");
+        event.value[0] = static_cast<double>(std::stoi(v));  // "-0" becomes +0.0
+        break;
+      }
+      case ArgShape::kTetherAndNumbers:
+        event.tether = parse_tether(tokens[first].text);
+        ++first;
+        [[fallthrough]];
+      case ArgShape::kNumbers:
+        for (std::size_t k = 0; k < static_cast<std::size_t>(spec.numbers); ++k) {
+          // Name the argument as the usage does ("reel_speed SPEED[m/s]: ...").
+          const std::size_t word = k + (spec.shape == ArgShape::kTetherAndNumbers ? 1 : 0);
+          event.value[k] =
+              parse_finite(tokens[first + k].text, name + " " + usage_word(spec.usage, word));
+        }
+        break;
+    }
+  }
+
+  // The spec named by tokens[1] (and tokens[2] for "request"); `next` is set to the index of
+  // the first argument.
+  static const EventSpec& find_spec(const std::vector<Token>& tokens, std::size_t& next) {
+    if (tokens.size() < 2) fail("an event name must follow the time");
+    const std::string& word = tokens[1].text;
+    if (word == kRequestWord) {
+      if (tokens.size() < 3) fail("request needs a name: " + join(request_names()));
+      const std::string full = std::string(kRequestWord) + " " + tokens[2].text;
+      for (const EventSpec& s : kSpecs) {
+        if (full == s.name) {
+          next = 3;
+          return s;
+        }
+      }
+      fail("unknown request '" + tokens[2].text + "'; did you mean '" +
+           nearest(tokens[2].text, request_names()) + "'? (requests: " + join(request_names()) +
+           ")");
+    }
+    for (const EventSpec& s : kSpecs) {
+      if (word == s.name) {
+        next = 2;
+        return s;
+      }
+    }
+    // A C API name: point to the event that mirrors it.
+    for (const EventSpec& s : kSpecs) {
+      if (*s.api_name != '\0' && word == s.api_name)
+        fail("unknown event '" + word + "'; the event for " + word + "() is '" + s.name + "'");
+    }
+    fail("unknown event '" + word + "'; did you mean '" + nearest(word, top_level_names()) +
+         "'? (events: " + join(top_level_names()) + ")");
+  }
+};
+
+// ---- FNV-1a 64 for fingerprint() ------------------------------------------------------------
+struct Fnv1a {
+  std::uint64_t h = 14695981039346656037ull;
+  void bytes(const void* data, std::size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) {
+      h ^= p[i];
+      h *= 1099511628211ull;
+    }
+  }
+  template <typename T>
+  void value(const T& x) {
+    bytes(&x, sizeof(x));
+  }
+};
+
+}  // namespace
+
+// ---- EventScriptError -------------------------------------------------------------------------
+
+EventScriptError::EventScriptError(const std::string& file, int line, const std::string& message)
+    : std::runtime_error((line > 0 ? file + ":" + std::to_string(line) : file) + ": " + message),
+      file_(file),
+      line_(line) {}
+
+// ---- Event --------------------------------------------------------------------------------------
+
+const char* event_name(EventKind kind) {
+  return spec_of(kind).name;
+}
+
+std::size_t Event::value_count() const {
+  const EventSpec& s = spec_of(kind);
+  switch (s.shape) {
+    case ArgShape::kOnOff:
+    case ArgShape::kTurningMode:
+      return 1;
+    case ArgShape::kNumbers:
+    case ArgShape::kTetherAndNumbers:
+      return static_cast<std::size_t>(s.numbers);
+    default:
+      return 0;
+  }
+}
+
+std::string Event::command_text() const {
+  const EventSpec& s = spec_of(kind);
+  std::string out = s.name;
+  switch (s.shape) {
+    case ArgShape::kNone:
+      break;
+    case ArgShape::kKeyChar:
+      if (text == " ") {
+        out += " space";
+      } else if (text == "#" || text == "\"" || text == "\\") {
+        out += " " + quote(text);
+      } else {
+        out += " " + text;
+      }
+      break;
+    case ArgShape::kMessageText:
+      out += " " + quote(text);
+      break;
+    case ArgShape::kOnOff:
+      out += on() ? " on" : " off";
+      break;
+    case ArgShape::kTurningMode:
+      out += turning_mode() > 0 ? " +" + std::to_string(turning_mode())
+                                : " " + std::to_string(turning_mode());
+      break;
+    case ArgShape::kTetherAndNumbers:
+    case ArgShape::kNumbers:
+      if (s.shape == ArgShape::kTetherAndNumbers) out += " " + std::to_string(tether);
+      for (std::size_t k = 0; k < value_count(); ++k) out += " " + format_number(value[k]);
+      break;
+  }
+  return out;
+}
+
+std::string Event::where() const {
+  return file + ":" + std::to_string(line);
+}
+
+std::string Event::describe() const {
+  return "t=" + format_number(time_s) + " s " + command_text() + " (" + where() + ")";
+}
+
+// ---- EventScript ----------------------------------------------------------------------------
+
+EventScript::EventScript(std::string source_name, std::vector<Event> events)
+    : source_name_(std::move(source_name)), events_(std::move(events)) {
+  std::stable_sort(events_.begin(), events_.end(),
+                   [](const Event& a, const Event& b) { return a.time_s < b.time_s; });
+}
+
+EventScript::Range EventScript::pop_due(double t_s) {
+  if (std::isnan(t_s)) throw std::invalid_argument("EventScript::pop_due: the time t_s is NaN");
+  const std::size_t first = next_;
+  while (next_ < events_.size() && events_[next_].time_s <= t_s) ++next_;
+  const Event* base = events_.data();
+  return Range{base + first, base + next_};
+}
+
+double EventScript::next_time_s() const {
+  return has_pending() ? events_[next_].time_s : std::numeric_limits<double>::infinity();
+}
+
+void EventScript::set_delivered_count(std::size_t n) {
+  if (n > events_.size())
+    throw std::invalid_argument("EventScript::set_delivered_count: " + std::to_string(n) +
+                                " delivered events, but the script " +
+                                (source_name_.empty() ? "" : "'" + source_name_ + "' ") +
+                                "has only " + std::to_string(events_.size()));
+  next_ = n;
+}
+
+std::uint64_t EventScript::fingerprint() const {
+  Fnv1a f;
+  f.value(events_.size());
+  for (const Event& e : events_) {
+    f.value(e.time_s);
+    f.value(static_cast<int>(e.kind));
+    f.value(e.tether);
+    for (double v : e.value) f.value(v);
+    f.value(e.text.size());
+    f.bytes(e.text.data(), e.text.size());
+  }
+  return f.h;
+}
+
+void EventScript::check_tether_indices(int tether_count) const {
+  if (tether_count < 0)
+    throw std::invalid_argument("EventScript::check_tether_indices: tether_count " +
+                                std::to_string(tether_count) + " is negative");
+  for (const Event& e : events_) {
+    if (e.tether >= tether_count)
+      throw EventScriptError(e.file, e.line,
+                             std::string(event_name(e.kind)) + ": tether " +
+                                 std::to_string(e.tether) + " does not exist (the rig has " +
+                                 std::to_string(tether_count) + " tethers, numbered 0.." +
+                                 std::to_string(tether_count - 1) + ")");
+  }
+}
+
+// ---- parsing --------------------------------------------------------------------------------
+
+EventScript parse_event_script_string(const std::string& text, const std::string& source_name,
+                                      const EventParseOptions& options) {
+  constexpr std::size_t kMaxReportedErrors = 20;
+  std::vector<Event> events;
+  std::vector<std::pair<int, std::string>> errors;  // line, reason
+  double previous_time_s = 0;  // base of relative times: the previous event in file order
+  int previous_line = 0;
+
+  std::size_t pos = 0;
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) pos = 3;  // UTF-8 byte order mark
+  for (int line_number = 1; pos <= text.size(); ++line_number) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(pos, end - pos);
+    pos = end + 1;
+    if (!line.empty() && line.back() == '\r') line.pop_back();  // CRLF files
+
+    try {
+      const std::vector<Token> tokens = tokenize(line);
+      if (tokens.empty()) continue;
+
+      // The time: t=SECONDS, t=H:MM:SS, or t=+... relative to the previous event.
+      const Token& time_token = tokens[0];
+      if (time_token.quoted || time_token.text.compare(0, 2, "t=") != 0)
+        throw std::invalid_argument(
+            "a line must start with a time such as t=600, t=+60 or "
+            "t=1:30:00; got '" +
+            time_token.text + "'");
+      std::string time_text = time_token.text.substr(2);
+      const bool relative = !time_text.empty() && time_text[0] == '+';
+      if (relative) time_text.erase(0, 1);
+      if (relative && !time_text.empty() && (time_text[0] == '+' || time_text[0] == '-'))
+        throw std::invalid_argument("'" + time_token.text + "' is not a time");
+      if (time_text.empty()) throw std::invalid_argument("no time after '" + time_token.text + "'");
+      const double value_s = LineParser::parse_time_value(time_text, time_token.text);
+
+      Event event;
+      event.time_s = relative ? previous_time_s + value_s : value_s;
+      if (!options.allow_unordered_times && event.time_s < previous_time_s)
+        throw std::invalid_argument(
+            "time " + format_number(event.time_s) + " s is before the previous event's time " +
+            format_number(previous_time_s) + " s (line " + std::to_string(previous_line) +
+            "); times must not decrease in this script");
+      std::size_t first_argument = 0;
+      const EventSpec& spec = LineParser::find_spec(tokens, first_argument);
+      event.kind = spec.kind;
+      LineParser::parse_arguments(spec, tokens, first_argument, event);
+      event.file = source_name;
+      event.line = line_number;
+      previous_time_s = event.time_s;
+      previous_line = line_number;
+      events.push_back(std::move(event));
+    } catch (const std::invalid_argument& e) {
+      errors.emplace_back(line_number, e.what());
+    }
+  }
+
+  if (!errors.empty()) {
+    // One exception for every bad line: the first in file()/line(), the rest appended.
+    std::string message = errors[0].second;
+    for (std::size_t k = 1; k < errors.size() && k < kMaxReportedErrors; ++k)
+      message +=
+          "\n" + source_name + ":" + std::to_string(errors[k].first) + ": " + errors[k].second;
+    if (errors.size() > kMaxReportedErrors)
+      message += "\n" + source_name + ": ... and " +
+                 std::to_string(errors.size() - kMaxReportedErrors) + " more bad lines";
+    throw EventScriptError(source_name, errors[0].first, message);
+  }
+  return EventScript(source_name, std::move(events));
+}
+
+EventScript parse_event_script(const std::string& path, const EventParseOptions& options) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw EventScriptError(path, 0, "is a directory, not an event script");
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw EventScriptError(path, 0,
+                           std::string("cannot open the event script: ") + std::strerror(errno));
+  std::ostringstream content;
+  content << in.rdbuf();
+  if (in.bad()) throw EventScriptError(path, 0, "read error in the event script");
+  return parse_event_script_string(content.str(), path, options);
+}
+
+EventScript load_event_script(const std::string& path, bool required,
+                              const EventParseOptions& options) {
+  if (path.empty()) return EventScript();
+  std::error_code ec;
+  if (!required && !std::filesystem::exists(path, ec)) return EventScript();
+  return parse_event_script(path, options);
+}
+
+bool apply_request_event(const Event& event, UserRequestState& state) {
+  switch (event.kind) {
+    case EventKind::kRequestDamping:
+      state.damping_mode = event.on();
+      return true;
+    case EventKind::kRequestTurning:
+      state.turning_mode = event.turning_mode();
+      return true;
+    case EventKind::kRequestInclinedThrust:
+      state.inclined_thrust_maximisation = event.on();
+      return true;
+    case EventKind::kCutTether:
+      if (event.tether == 0) state.tether0_cut = true;
+      return true;
+    default:
+      return false;
+  }
+}
+
+}  // namespace ves::io
