@@ -16,7 +16,7 @@ namespace ves {
 using Vec3d = std::array<double, 3>;  // x, y, z in the Sun-spacecraft frame
 
 // Reel modes of Table 2 (set_reel_speed / change_tether_length).
-enum ReelMode : std::int32_t {
+enum ReelModeCode : std::int32_t {
   kReelSteady = 1,        // steady, waiting for command
   kReelMoving = 2,        // moving at constant speed, waiting for command
   kReelSpeedChange = 3,   // executing a speed change command
@@ -29,7 +29,7 @@ struct TetherSensorData {
   Vec3d root_direction{0, 0, 0};         // unit vector along the tether root [-]
   double root_tension_N = 0;             // [N]
   double potdrop_V = 0;                  // potential drop over the control resistor [V]
-  std::int32_t reel_mode = kReelSteady;  // ReelMode
+  std::int32_t reel_mode = kReelSteady;  // ReelModeCode
   double outlet_length_m = 0;            // deployed length [m]
   double remaining_length_m = 0;         // left on the reel [m]
   double reel_command_timeremain_s = 0;  // time to finish a mode 3/4 command [s]

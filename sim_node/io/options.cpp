@@ -320,6 +320,35 @@ std::vector<OptionSpec> build_registry() {
                    "lockstep: wait for the flight node at each tick; realtime: follow the wall "
                    "clock times speed; free: as fast as possible",
                    run, "lockstep, realtime or free", one_of({"lockstep", "realtime", "free"})));
+  r.push_back(make("algorithm", &S::algorithm, "none", "",
+                   "Flight algorithm linked into sim_node for pacing=free: a built-in name "
+                   "(constant_voltage, spin_control) or a shared library path; none: no "
+                   "algorithm (lockstep/realtime take it from flight_node)",
+                   run, "not empty", non_empty()));
+  r.push_back(make("flight_timeout", &S::flight_timeout, "10", "s",
+                   "pacing=lockstep: wall time to wait for the flight node's commands of a "
+                   "tick before applying flight_lost_policy (the first tick waits 6x longer)",
+                   run, "> 0", positive()));
+  r.push_back(make("flight_lost_policy", &S::flight_lost_policy, "continue", "",
+                   "pacing=lockstep, no answer within flight_timeout: continue (hold the last "
+                   "commands, keep waiting a short time each tick, resume when a flight node "
+                   "answers again) or stop (end the run, outputs kept)",
+                   run, "continue or stop", one_of({"continue", "stop"})));
+  r.push_back(make("scene_rate", &S::scene_rate, "10", "1/s",
+                   "Scene samples per wall second published for viewers (0: none)", run,
+                   ">= 0", non_negative()));
+  r.push_back(make("sensor_noise", &S::sensor_noise, "0", "1",
+                   "Relative standard deviation of the seeded Gaussian noise on the virtual "
+                   "sensors (directions get sensor_noise rad); 0: noise-free",
+                   run, ">= 0", non_negative()));
+  r.push_back(make("partition", &S::partition, "vesvision", "",
+                   "DDS partition shared by the nodes of one run (lets several runs share a "
+                   "domain)",
+                   run, "not empty", non_empty()));
+  r.push_back(make("dds_profile", &S::dds_profile, "ves_local", "",
+                   "DDS participant profile of idl/vesvision_qos.xml: ves_local (shared memory "
+                   "+ loopback), ves_shm, ves_udp (flight node on another host)",
+                   run, "not empty", non_empty()));
   r.push_back(make("speed", &S::speed, "1.0", "1",
                    "Simulated seconds per wall second with pacing=realtime", run, "> 0",
                    positive()));

@@ -114,6 +114,13 @@ struct SimOptions {
   std::string output_format;    // csv | netcdf | both
   int output_flush_every{};     // records between flushes of the output files
   std::string pacing;           // lockstep | realtime | free
+  std::string algorithm;        // flight algorithm for pacing=free ("none": none)
+  double flight_timeout{};      // [s] lock-step wait for the flight node per tick
+  std::string flight_lost_policy;  // continue | stop
+  double scene_rate{};          // [1/s] scene samples per wall second for viewers
+  double sensor_noise{};        // [1] relative noise on the virtual sensors
+  std::string partition;        // DDS partition of the run
+  std::string dds_profile;      // DDS participant profile
   double speed{};               // [1] simulated seconds per wall second with realtime pacing
   int domain_id{};              // DDS domain id
   std::int64_t seed{};          // random generator seed (sensor noise, gap filling)

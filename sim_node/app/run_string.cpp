@@ -1,0 +1,217 @@
+#include "run_string.hpp"
+
+#include <omp.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <thread>
+
+#include "algorithm_registry.hpp"
+#include "flight_runner.hpp"
+#include "io/progress.hpp"
+#include "sim_bridge.hpp"
+#include "string_simulation.hpp"
+
+namespace ves::app {
+namespace {
+
+std::atomic<bool> g_stop{false};
+std::atomic<bool>* g_bridge_stop = nullptr;  // makes a blocking DDS wait return at once
+
+void handle_stop_signal(int) {
+  g_stop.store(true);
+  if (g_bridge_stop != nullptr) g_bridge_stop->store(true);
+}
+
+using WallClock = std::chrono::steady_clock;
+double wall_seconds(WallClock::time_point t0) {
+  return std::chrono::duration<double>(WallClock::now() - t0).count();
+}
+
+// Statistics of real-time pacing lateness (how late each tick started against the schedule).
+struct Lateness {
+  std::vector<double> samples_s;
+  std::uint64_t overruns = 0;  // ticks that started more than one tick late
+};
+
+}  // namespace
+
+int run_string(const io::Options& opts) {
+  const io::SimOptions o = opts.values();
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  std::signal(SIGINT, handle_stop_signal);
+  std::signal(SIGTERM, handle_stop_signal);
+
+  StringSimulation sim(o);
+  std::cout << "sim_node: string engine, " << o.Nw << " tethers x " << o.Np << " points, L0init "
+            << o.L0init << " m, pacing " << o.pacing << ", tmax "
+            << (o.tmax < 0 ? std::string("infinite") : std::to_string(o.tmax) + " s") << "\n"
+            << "sim_node: solar wind: " << sim.solar_wind().description() << "\n";
+
+  // The flight algorithm: in-process for free runs, flight_node over DDS otherwise.
+  std::optional<flight::FlightRunner> local_algorithm;
+  std::unique_ptr<dds::SimBridge> bridge;
+  if (o.pacing == "free") {
+    if (o.algorithm != "none") {
+      local_algorithm.emplace(flight::find_algorithm(o.algorithm));
+      local_algorithm->set_limits(sim.limits());
+      std::cout << "sim_node: flight algorithm '" << o.algorithm << "' in-process\n";
+    }
+  } else {
+    dds::DdsConfig cfg;
+    cfg.domain_id = o.domain_id;
+    cfg.partition = o.partition;
+    cfg.profile = o.dds_profile;
+    cfg.node_name = "sim_node";
+    bridge = std::make_unique<dds::SimBridge>(cfg);
+    g_bridge_stop = &bridge->request_stop_flag();
+    if (g_stop.load()) bridge->stop();
+    bridge->publish_limits(sim.limits());
+    std::cout << "sim_node: waiting for flight_node on domain " << o.domain_id << ", partition '"
+              << o.partition << "' ..." << std::endl;
+    StatusData st;
+    st.node = "sim_node";
+    st.state = "waiting";
+    bridge->publish_status(st);
+  }
+
+  const double dt_tick = o.dt_flightalgo;
+  const double tmax = o.tmax;
+  io::ProgressReporter progress(o.progress, tmax, std::cerr);
+  const auto wall0 = WallClock::now();
+  Lateness lateness;
+  double last_scene_wall = -1e9;
+  const double scene_interval = o.scene_rate > 0 ? 1.0 / o.scene_rate : -1.0;
+  int exit_code = kExitOk;
+  bool flight_was_lost = false;
+  std::uint64_t ticks = 0, ticks_without_answer = 0;
+  ActuatorsData actuators;
+
+  for (std::uint64_t k = 0;; ++k) {
+    const double t_k = static_cast<double>(k) * dt_tick;
+    if (tmax >= 0 && t_k > tmax) break;
+    if (g_stop.load()) {
+      exit_code = kExitInterrupted;
+      break;
+    }
+    if (!sim.handle_due_events(t_k)) break;  // a `stop` event
+    if (bridge) {
+      for (const UserRequestData& r : bridge->take_user_requests())
+        sim.handle_key(r.key, r.source.empty() ? "viewer" : r.source);
+    }
+
+    // Real time: start tick k at its scheduled wall time (absolute schedule, no drift).
+    if (o.pacing == "realtime") {
+      const double due_wall = t_k / o.speed;
+      const double now = wall_seconds(wall0);
+      if (now < due_wall)
+        std::this_thread::sleep_for(std::chrono::duration<double>(due_wall - now));
+      const double late = wall_seconds(wall0) - due_wall;
+      lateness.samples_s.push_back(late);
+      if (late > dt_tick / o.speed) ++lateness.overruns;
+    }
+
+    const SensorsData sensors = sim.sensors(k);
+    if (local_algorithm) {
+      sim.apply(local_algorithm->step(sensors));
+    } else if (bridge) {
+      bridge->publish_sensors(sensors);
+      if (o.pacing == "lockstep") {
+        // The first tick waits longer: the flight node may still be starting.
+        const auto timeout = dds::Millis(static_cast<long>(o.flight_timeout * 1000 *
+                                                           (k == 0 ? 6 : 1)));
+        const auto wait_for = flight_was_lost ? dds::Millis(200) : timeout;
+        const auto res = bridge->wait_actuators(k, wait_for, actuators, wait_for);
+        if (res == dds::SimBridge::WaitResult::kReceived) {
+          if (flight_was_lost)
+            std::cout << "sim_node: flight node answered again at t = " << t_k << " s\n";
+          flight_was_lost = false;
+          sim.apply(actuators);
+        } else if (res == dds::SimBridge::WaitResult::kStopped) {
+          exit_code = kExitInterrupted;
+          break;
+        } else {
+          ++ticks_without_answer;
+          if (!flight_was_lost) {
+            std::cerr << "sim_node: no commands from the flight node for tick " << k
+                      << " (t = " << t_k << " s) within " << wait_for.count() << " ms"
+                      << (res == dds::SimBridge::WaitResult::kFlightLost ? " (flight node lost)"
+                                                                        : "")
+                      << "; policy: " << o.flight_lost_policy << "\n";
+          }
+          if (o.flight_lost_policy == "stop") {
+            exit_code = kExitFlightLost;
+            break;
+          }
+          flight_was_lost = true;  // hold the last commands, keep offering ticks
+        }
+      } else if (bridge->poll_actuators(actuators)) {
+        sim.apply(actuators);  // real time: the newest commands, at this tick boundary
+      }
+    }
+    if (bridge) {
+      for (const EventData& e : sim.take_events()) {
+        std::cout << "event t=" << e.time_s << " s " << e.kind << ": " << e.text << "\n";
+        bridge->publish_event(e);
+      }
+    } else {
+      for (const EventData& e : sim.take_events())
+        std::cout << "event t=" << e.time_s << " s " << e.kind << ": " << e.text << "\n";
+    }
+
+    const double t_next = tmax >= 0 ? std::min(t_k + dt_tick, tmax) : t_k + dt_tick;
+    if (t_next > sim.time()) sim.advance_to(t_next);
+    ++ticks;
+
+    if (bridge && scene_interval > 0 && wall_seconds(wall0) - last_scene_wall >= scene_interval) {
+      bridge->publish_scene(sim.scene(k));
+      StatusData st;
+      st.node = "sim_node";
+      st.state = "running";
+      st.time_s = sim.time();
+      st.rate = sim.time() / std::max(1e-9, wall_seconds(wall0));
+      st.overruns = lateness.overruns;
+      bridge->publish_status(st);
+      last_scene_wall = wall_seconds(wall0);
+    }
+    progress.update(sim.time());
+    if (tmax >= 0 && sim.time() >= tmax) break;
+  }
+
+  sim.finish();
+  progress.finish(sim.time());
+  if (bridge) {
+    StatusData st;
+    st.node = "sim_node";
+    st.state = "finished";
+    st.time_s = sim.time();
+    bridge->publish_status(st);
+    // Give the flight node a moment to see "finished" (it then exits with status 0).
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    g_bridge_stop = nullptr;
+  }
+  const double wall = wall_seconds(wall0);
+  sim.print_summary(std::cout);
+  std::printf("  run            %llu ticks of %g s in %.2f s wall (%.0fx real time)\n",
+              static_cast<unsigned long long>(ticks), dt_tick, wall,
+              sim.time() / std::max(wall, 1e-9));
+  if (ticks_without_answer > 0)
+    std::printf("  ticks without flight commands: %llu\n",
+                static_cast<unsigned long long>(ticks_without_answer));
+  if (!lateness.samples_s.empty()) {
+    std::vector<double> s = lateness.samples_s;
+    std::sort(s.begin(), s.end());
+    std::printf("  realtime pacing: lateness median %.3f ms, p99 %.3f ms, overruns %llu\n",
+                1e3 * s[s.size() / 2], 1e3 * s[std::min(s.size() - 1, s.size() * 99 / 100)],
+                static_cast<unsigned long long>(lateness.overruns));
+  }
+  return exit_code;
+}
+
+}  // namespace ves::app

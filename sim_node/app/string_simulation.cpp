@@ -1,0 +1,532 @@
+#include "string_simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+#include "hardware_clamp.hpp"
+
+namespace ves::app {
+namespace {
+
+// The environment's solar wind as the string engine's wind provider.
+class SolarWindProvider final : public WindProvider {
+ public:
+  explicit SolarWindProvider(std::shared_ptr<const SolarWind> wind) : wind_(std::move(wind)) {}
+  WindSample sample(double time_s) const override {
+    const SolarWindSample s = wind_->sample(time_s);
+    WindSample out;
+    out.density_m3 = s.density_m3;
+    out.velocity_m_per_s = s.velocity_m_s;
+    return out;
+  }
+
+ private:
+  std::shared_ptr<const SolarWind> wind_;
+};
+
+Vec3d to_array(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+constexpr std::size_t kThrustHistoryMax = 2048;  // samples kept for the viewer's upper panel
+
+}  // namespace
+
+StringRigParams string_rig_params(const io::SimOptions& o) {
+  StringRigParams p;
+  p.Nw = o.Nw;
+  p.Np = o.Np;
+  p.Npaux = o.Npaux;
+  p.L0init = o.L0init;
+  p.CFL = o.CFL;
+  p.rw = o.rw;
+  p.rhow = o.rhow;
+  p.Young = o.Young;
+  p.material_damping = o.material_damping;
+  p.hoytether_angle = o.hoytether_angle;
+  p.thermal_expansion = o.thermal_expansion;
+  p.endmass = o.endmass;
+  p.endmass1_factor = o.endmass1_factor;
+  p.endmassmethod_explicit = o.endmassmethod_explicit;
+  p.scmass = o.scmass;
+  p.sc_radius = o.sc_radius;
+  p.spinperiod = o.spinperiod;
+  p.t_forced_spinup = o.t_forced_spinup;
+  p.auxtethers = o.auxtethers;
+  p.auxmidmass = o.auxmidmass;
+  p.auxtether_lengthcoeff = o.auxtether_lengthcoeff;
+  p.circular_initial_auxtethers = o.circular_initial_auxtethers;
+  p.exclude_auxtether1 = o.exclude_auxtether1;
+  p.rwauxrel = o.rwauxrel;
+  p.rhowauxrel = o.rhowauxrel;
+  p.Youngauxrel = o.Youngauxrel;
+  p.extratethers = o.extratethers;
+  p.extratether_rel_length = o.extratether_rel_length;
+  p.extraendmass = o.extraendmass;
+  p.exclude_extratether1 = o.exclude_extratether1;
+  p.rwextrarel = o.rwextrarel;
+  p.rhowextrarel = o.rhowextrarel;
+  p.Youngextrarel = o.Youngextrarel;
+  p.reel_minspeed = o.reel_minspeed;
+  p.reel_maxspeed = o.reel_maxspeed;
+  p.reel_maxacc = o.reel_maxacc;
+  // Reel capacity: the options give the length a full reel holds and the length stored at
+  // t = 0; the engine counts the whole tether (outlet + stored) relative to L0init.
+  p.reel_capacity_factor = (o.L0init + o.reel_stored_init) / o.L0init;
+  p.nSW = o.nSW;
+  p.vSW = o.vSW;
+  p.r_AU = o.r_AU;
+  p.SWangle = o.SWangle;
+  p.tether_voltage = o.tether_voltage;
+  return p;
+}
+
+HardwareLimitsData hardware_limits(const io::SimOptions& o) {
+  HardwareLimitsData l;
+  l.gun_maxcurrent_A = o.gun_maxcurrent;
+  l.gun_maxvoltage_V = o.gun_maxvoltage;
+  l.gun_perveance_A_V1_5 = o.gun_perveance;
+  l.gun_maxpower_W = o.gun_maxpower;
+  l.max_resistance_Ohm = o.max_resistance;
+  l.reel_minspeed_m_s = o.reel_minspeed;
+  l.reel_maxspeed_m_s = o.reel_maxspeed;
+  l.reel_maxacc_m_s2 = o.reel_maxacc;
+  l.nw = o.Nw;
+  l.dt_flightalgo_s = o.dt_flightalgo;
+  l.extratethers = o.extratethers;
+  l.auxtethers = o.auxtethers;
+  return l;
+}
+
+StringSimulation::StringSimulation(const io::SimOptions& options, bool write_outputs)
+    : options_(options),
+      limits_(hardware_limits(options)),
+      noise_rng_(static_cast<std::uint64_t>(options.seed) ^ 0x5eed5e45021ull) {
+  SolarWindOptions sw;
+  sw.realsw = options.realsw;
+  sw.yyyymmdd = options.yyyymmdd;
+  sw.hhmm = options.hhmm;
+  sw.nSW_m3 = options.nSW;
+  sw.vSW_m_s = options.vSW;
+  sw.r_AU = options.r_AU;
+  sw.swangle_deg = options.SWangle;
+  sw.omni_dir = options.omni_dir;
+  sw.duration_s = options.tmax;
+  sw.fill_missing_years = options.fill_missing_years;
+  sw.seed = static_cast<std::uint64_t>(options.seed) + 1;
+  wind_ = make_solar_wind(sw);
+
+  rig_ = std::make_unique<StringRig>(string_rig_params(options),
+                                     std::make_shared<SolarWindProvider>(wind_));
+  resistance_Ohm_.assign(static_cast<std::size_t>(options.Nw), 0.0);
+  gun_voltage_V_ = options.tether_voltage;
+
+  // A missing default event file is fine; a named one must exist (io/event_script).
+  events_ = io::load_event_script(options.eventfile, options.eventfile != "SDF.ves");
+  events_.check_tether_indices(options.Nw);
+
+  if (write_outputs) {
+    const int nw = options.Nw;
+    const auto per = [nw](std::string name, std::string units, std::string long_name) {
+      return io::TimeSeriesColumn{std::move(name), std::move(units), std::move(long_name),
+                                  static_cast<std::size_t>(nw), "tether"};
+    };
+    const auto scalar = [](std::string name, std::string units, std::string long_name) {
+      return io::TimeSeriesColumn{std::move(name), std::move(units), std::move(long_name), 0,
+                                  "tether"};
+    };
+    std::vector<io::TimeSeriesColumn> cols = {
+        scalar("delta_v_x", "m/s", "accumulated delta-v x in the Sun-spacecraft frame"),
+        scalar("delta_v_y", "m/s", "accumulated delta-v y"),
+        scalar("delta_v_z", "m/s", "accumulated delta-v z"),
+        scalar("thrust_x", "N", "thrust of E-sail + thrusters + additional force x"),
+        scalar("thrust_y", "N", "thrust y"),
+        scalar("thrust_z", "N", "thrust z"),
+        scalar("spin_period", "s", "duration of the last completed rig revolution"),
+        scalar("spin_rate", "rad/s", "instantaneous spin rate of the rig"),
+        scalar("sw_density", "m-3", "solar wind proton density at the spacecraft"),
+        scalar("sw_vx", "m/s", "solar wind velocity x"),
+        scalar("sw_vy", "m/s", "solar wind velocity y"),
+        scalar("sw_vz", "m/s", "solar wind velocity z"),
+        scalar("sw_filled", "1", "1 where the solar wind value is gap-filled or synthetic"),
+        scalar("gun_current", "A", "electron gun current set"),
+        scalar("gun_voltage", "V", "electron gun voltage set"),
+        scalar("sc_q_s", "1", "spacecraft attitude quaternion  scalar part from body to frame"),
+        scalar("sc_q_x", "1", "spacecraft attitude quaternion x"),
+        scalar("sc_q_y", "1", "spacecraft attitude quaternion y"),
+        scalar("sc_q_z", "1", "spacecraft attitude quaternion z"),
+        scalar("sc_omega_x", "rad/s", "spacecraft angular velocity x"),
+        scalar("sc_omega_y", "rad/s", "spacecraft angular velocity y"),
+        scalar("sc_omega_z", "rad/s", "spacecraft angular velocity z"),
+        per("root_tension", "N", "tension at the tether root"),
+        per("tip_tension", "N", "tension at the tether tip"),
+        per("tip_x", "m", "Remote Unit position relative to the spacecraft x"),
+        per("tip_y", "m", "Remote Unit position relative to the spacecraft y"),
+        per("tip_z", "m", "Remote Unit position relative to the spacecraft z"),
+        per("reel_outlet", "m", "deployed tether length"),
+        per("reel_speed", "m/s", "reel outlet speed"),
+        per("reel_mode", "1", "reel mode of Table 2: 1 steady 2 moving 3 speed command 4 length command"),
+        per("potentiometer", "Ohm", "potentiometer resistance set"),
+    };
+    io::TimeSeriesOptions to;
+    to.base_path = options.output;
+    to.format = io::parse_output_format(options.output_format);
+    to.flush_every = options.output_flush_every;
+    to.title = "vesvision string engine run";
+    to.attributes = {{"engine", "string"},
+                     {"frame", "Sun-spacecraft: +x anti-sunward, +z ecliptic north"},
+                     {"solar_wind", wind_->description()}};
+    writer_ = std::make_unique<io::TimeSeriesWriter>(to, cols);
+  }
+}
+
+double StringSimulation::noisy(double value, double rel) {
+  if (options_.sensor_noise <= 0.0 || !std::isfinite(value)) return value;
+  return value * (1.0 + rel * normal_(noise_rng_));
+}
+
+Vec3d StringSimulation::noisy_direction(const Vec3& unit) {
+  if (options_.sensor_noise <= 0.0) return to_array(unit);
+  Vec3 n = unit + options_.sensor_noise * Vec3(normal_(noise_rng_), normal_(noise_rng_),
+                                                normal_(noise_rng_));
+  return to_array(n.normalized());
+}
+
+SensorsData StringSimulation::sensors(std::uint64_t tick) {
+  SensorsData s;
+  s.tick = tick;
+  s.time_s = rig_->get_time();
+  const int nw = options_.Nw;
+  s.tethers.resize(static_cast<std::size_t>(nw));
+  for (int w = 0; w < nw; ++w) {
+    TetherSensorData& t = s.tethers[static_cast<std::size_t>(w)];
+    Vec3 u;
+    // Camera system: unit vectors to the Remote Unit and along the root.
+    if (rig_->get_tether_tip_direction(w, u) == 0) t.tip_direction = noisy_direction(u);
+    if (rig_->get_tether_root_direction(w, u) == 0) t.root_direction = noisy_direction(u);
+    t.root_tension_N = noisy(rig_->get_tension(w), options_.sensor_noise);
+    t.potdrop_V = 0.0;  // no current model yet: the potentiometer carries no current
+    t.reel_mode = rig_->get_reel_mode(w);
+    t.outlet_length_m = rig_->get_tether_outlet_length(w);
+    t.remaining_length_m = rig_->get_tether_remaining_length(w);
+    t.reel_command_timeremain_s = rig_->get_reel_command_timeremain(w);
+    if (options_.extratethers) {
+      t.extra_outlet_length_m = rig_->get_extratether_outlet_length(w);
+      t.extra_remaining_length_m = rig_->get_extratether_remaining_length(w);
+    }
+  }
+  const SolarWindSample sw = wind_->sample(s.time_s);
+  // Electron detector: plasma density and the spacecraft potential (the gun sets it).
+  s.plasma_density_m3 = noisy(sw.density_m3, options_.sensor_noise);
+  s.scpot_V = noisy(gun_voltage_V_, options_.sensor_noise);
+  // Ion detector: density and velocity in the Sun-spacecraft frame.
+  s.ion_density_m3 = noisy(sw.density_m3, options_.sensor_noise);
+  s.ion_velocity_m_s = {noisy(sw.velocity_m_s.x(), options_.sensor_noise),
+                        noisy(sw.velocity_m_s.y(), options_.sensor_noise),
+                        noisy(sw.velocity_m_s.z(), options_.sensor_noise)};
+  s.damping_mode_requested = requests_.damping_mode;
+  s.turning_mode_requested = requests_.turning_mode;
+  s.inclined_thrust_maximisation_requested = requests_.inclined_thrust_maximisation;
+  s.tether0_cut = requests_.tether0_cut;
+  return s;
+}
+
+int StringSimulation::apply(const ActuatorsData& a) {
+  int clamped = 0;
+  if (a.gun_set) {
+    const GunSetting g = clamp_gun(limits_, a.gun_current_A, a.gun_voltage_V);
+    if (g.code != kClampInvalid) {
+      gun_current_A_ = g.current_A;
+      gun_voltage_V_ = g.voltage_V;
+    }
+    clamped += g.code != kClampOk;
+  }
+  for (const CommandRecord& c : a.commands) {
+    int code = 0;
+    switch (c.kind) {
+      case CommandKind::kReelSpeed:
+        code = rig_->set_reel_speed(c.tether, c.arg0, c.arg1);
+        break;
+      case CommandKind::kAuxReelSpeed:
+        code = rig_->set_auxreel_speed(c.tether, c.arg0, c.arg1);
+        break;
+      case CommandKind::kExtraReelSpeed:
+        code = rig_->set_extrareel_speed(c.tether, c.arg0, c.arg1);
+        break;
+      case CommandKind::kChangeTetherLength:
+        code = rig_->change_tether_length(c.tether, c.arg0, c.arg1);
+        break;
+      case CommandKind::kChangeExtratetherLength:
+        code = rig_->change_extratether_length(c.tether, c.arg0, c.arg1);
+        break;
+      case CommandKind::kResistance: {
+        if (c.tether < 0 || c.tether >= options_.Nw) {
+          code = -2;
+          break;
+        }
+        const ClampedValue r = clamp_resistance(limits_, c.arg0);
+        if (r.code != kClampInvalid) resistance_Ohm_[static_cast<std::size_t>(c.tether)] = r.value;
+        code = r.code;
+        break;
+      }
+      case CommandKind::kThrustScalar:
+        code = rig_->set_thrust_scalar(c.tether, c.arg0);
+        break;
+      case CommandKind::kThrustVector:
+        code = rig_->set_thrust_vector(c.tether, Vec3(c.arg0, c.arg1, c.arg2));
+        break;
+      case CommandKind::kAdditionalForce:
+        code = rig_->set_additional_force(c.arg0);
+        break;
+      case CommandKind::kWriteMessage:
+        message_ = c.text.substr(0, kMaxMessageBytes);
+        break;
+    }
+    clamped += code != 0;
+  }
+  clamped_commands_ += clamped;
+  return clamped;
+}
+
+void StringSimulation::record_event(const std::string& kind, const std::string& text) {
+  EventData e;
+  e.time_s = rig_->get_time();
+  e.kind = kind;
+  e.text = text;
+  pending_events_.push_back(e);
+}
+
+std::vector<EventData> StringSimulation::take_events() {
+  std::vector<EventData> out;
+  out.swap(pending_events_);
+  return out;
+}
+
+void StringSimulation::handle_key(const std::string& key, const std::string& source) {
+  const io::UserRequestState before = requests_;
+  const io::KeyBinding* b = io::apply_key(key, requests_);
+  if (b == nullptr) {
+    record_event("key_ignored", "key '" + key + "' from " + source + " has no sim meaning");
+    return;
+  }
+  if (requests_.tether0_cut && !before.tether0_cut) rig_->cut_tether(0);
+  record_event("key", "key '" + key + "' from " + source + ": " + std::string(b->description));
+}
+
+void StringSimulation::apply_command_event(const io::Event& e) {
+  // Scripted commands go through the same clamping path as a flight algorithm's.
+  ActuatorsData a;
+  CommandRecord c;
+  c.tether = e.tether;
+  c.arg0 = e.value[0];
+  c.arg1 = e.value[1];
+  c.arg2 = e.value[2];
+  switch (e.kind) {
+    case io::EventKind::kReelSpeed: c.kind = CommandKind::kReelSpeed; break;
+    case io::EventKind::kAuxReelSpeed: c.kind = CommandKind::kAuxReelSpeed; break;
+    case io::EventKind::kExtraReelSpeed: c.kind = CommandKind::kExtraReelSpeed; break;
+    case io::EventKind::kChangeLength: c.kind = CommandKind::kChangeTetherLength; break;
+    case io::EventKind::kChangeExtraLength: c.kind = CommandKind::kChangeExtratetherLength; break;
+    case io::EventKind::kResistance: c.kind = CommandKind::kResistance; break;
+    case io::EventKind::kThrustScalar: c.kind = CommandKind::kThrustScalar; break;
+    case io::EventKind::kThrustVector: c.kind = CommandKind::kThrustVector; break;
+    case io::EventKind::kAdditionalForce: c.kind = CommandKind::kAdditionalForce; break;
+    case io::EventKind::kMessage:
+      c.kind = CommandKind::kWriteMessage;
+      c.text = e.text;
+      break;
+    case io::EventKind::kGun:
+      a.gun_set = true;
+      a.gun_current_A = e.value[0];
+      a.gun_voltage_V = e.value[1];
+      apply(a);
+      return;
+    default:
+      return;
+  }
+  a.commands.push_back(c);
+  apply(a);
+}
+
+bool StringSimulation::handle_due_events(double t_s) {
+  bool go_on = true;
+  for (const io::Event& e : events_.pop_due(t_s)) {
+    record_event("script", e.describe());
+    switch (e.kind) {
+      case io::EventKind::kKey:
+        handle_key(e.text, e.where());
+        break;
+      case io::EventKind::kCutTether:
+        rig_->cut_tether(e.tether);
+        io::apply_request_event(e, requests_);
+        break;
+      case io::EventKind::kStop:
+        go_on = false;
+        break;
+      default:
+        if (!io::apply_request_event(e, requests_)) apply_command_event(e);
+        break;
+    }
+  }
+  return go_on;
+}
+
+void StringSimulation::write_record() {
+  if (!writer_) return;
+  const double t = rig_->get_time();
+  if (t <= last_record_s_) return;
+  const RigObservables ob = rig_->observables();
+  io::TimeSeriesWriter& w = *writer_;
+  const auto set3 = [&w](const char* base, const Vec3& v) {
+    const std::string b(base);
+    w.set(w.column(b + "_x"), v.x());
+    w.set(w.column(b + "_y"), v.y());
+    w.set(w.column(b + "_z"), v.z());
+  };
+  set3("delta_v", ob.delta_v_m_per_s);
+  set3("thrust", ob.thrust_N);
+  w.set(w.column("spin_period"), ob.spin_period_s);
+  w.set(w.column("spin_rate"), ob.spin_rate_rad_per_s);
+  const SolarWindSample sw = wind_->sample(t);
+  w.set(w.column("sw_density"), sw.density_m3);
+  w.set(w.column("sw_vx"), sw.velocity_m_s.x());
+  w.set(w.column("sw_vy"), sw.velocity_m_s.y());
+  w.set(w.column("sw_vz"), sw.velocity_m_s.z());
+  w.set(w.column("sw_filled"), sw.filled ? 1.0 : 0.0);
+  w.set(w.column("gun_current"), gun_current_A_);
+  w.set(w.column("gun_voltage"), gun_voltage_V_);
+  w.set(w.column("sc_q_s"), ob.sc_attitude.w());
+  w.set(w.column("sc_q_x"), ob.sc_attitude.x());
+  w.set(w.column("sc_q_y"), ob.sc_attitude.y());
+  w.set(w.column("sc_q_z"), ob.sc_attitude.z());
+  w.set(w.column("sc_omega_x"), ob.sc_omega_rad_per_s.x());
+  w.set(w.column("sc_omega_y"), ob.sc_omega_rad_per_s.y());
+  w.set(w.column("sc_omega_z"), ob.sc_omega_rad_per_s.z());
+  const std::size_t nw = static_cast<std::size_t>(options_.Nw);
+  std::vector<double> buf(nw);
+  w.set(w.column("root_tension"), ob.root_tension_N);
+  w.set(w.column("tip_tension"), ob.tip_tension_N);
+  for (int axis = 0; axis < 3; ++axis) {
+    for (std::size_t i = 0; i < nw; ++i) buf[i] = ob.tip_position_m[i][axis];
+    w.set(w.column(std::string("tip_") + "xyz"[axis]), buf);
+  }
+  w.set(w.column("reel_outlet"), std::vector<double>(ob.reel_outlet_m.begin(),
+                                                     ob.reel_outlet_m.begin() + long(nw)));
+  w.set(w.column("reel_speed"), std::vector<double>(ob.reel_speed_m_per_s.begin(),
+                                                    ob.reel_speed_m_per_s.begin() + long(nw)));
+  for (std::size_t i = 0; i < nw; ++i) buf[i] = ob.reel_mode[i];
+  w.set(w.column("reel_mode"), buf);
+  w.set(w.column("potentiometer"), resistance_Ohm_);
+  w.write_record(t);
+  last_record_s_ = t;
+  ++records_;
+
+  ThrustSampleData ts;
+  ts.time_s = t;
+  ts.thrust_N = ob.thrust_N.norm();
+  ts.gun_voltage_V = gun_voltage_V_;
+  thrust_history_.push_back(ts);
+  if (thrust_history_.size() > kThrustHistoryMax) thrust_history_.pop_front();
+}
+
+void StringSimulation::advance_to(double t_end_s) {
+  // Output records fall exactly on multiples of dt_output: the rig is advanced to each one.
+  if (records_ == 0) write_record();
+  while (true) {
+    const double t = rig_->get_time();
+    if (next_output_s_ <= t) {
+      next_output_s_ = (std::floor(t / options_.dt_output + 1e-9) + 1.0) * options_.dt_output;
+    }
+    const double target = std::min(t_end_s, next_output_s_);
+    if (target > t) rig_->advance_to(target);
+    if (rig_->get_time() >= next_output_s_ * (1.0 - 1e-12)) write_record();
+    if (rig_->get_time() >= t_end_s) break;
+  }
+}
+
+SceneData StringSimulation::scene(std::uint64_t tick) const {
+  SceneData sc;
+  sc.tick = tick;
+  sc.time_s = rig_->get_time();
+  const RigObservables ob = rig_->observables();
+  sc.spin_period_s = ob.spin_period_s;
+  const Vec3 origin = rig_->point_position(0);
+  sc.spacecraft_m = {0, 0, 0};
+  for (int s = 0; s < rig_->string_count(); ++s) {
+    const StringInfo& info = rig_->string_info(s);
+    Polyline line;
+    line.reserve(static_cast<std::size_t>(info.n_nodes));
+    for (int k = info.n_nodes - 1; k >= 0; --k)  // root (xi = 1, last node) to tip
+      line.push_back(to_array(rig_->node_position(s, k) - origin));
+    if (info.kind == StringKind::kMain) sc.tethers.push_back(std::move(line));
+    else if (info.kind == StringKind::kAux) sc.auxtethers.push_back(std::move(line));
+    else sc.extratethers.push_back(std::move(line));
+  }
+  for (int w = 0; w < options_.Nw; ++w)
+    sc.remote_units_m.push_back(to_array(rig_->point_position(1 + w) - origin));
+  const SolarWindSample sw = wind_->sample(sc.time_s);
+  sc.wind_direction = to_array(sw.velocity_m_s.norm() > 0 ? sw.velocity_m_s.normalized()
+                                                          : Vec3::UnitX());
+  sc.delta_v_m_s = to_array(ob.delta_v_m_per_s);
+  sc.gun_voltage_V = gun_voltage_V_;
+  sc.potdrops_V.assign(static_cast<std::size_t>(options_.Nw), 0.0);
+  sc.info = wind_->description();
+  sc.message = message_;
+  // Solar wind history: +-3 h around now at 1-min resolution (the viewer's bottom panel).
+  const double span_s = 3 * 3600.0;
+  for (double t = std::max(0.0, sc.time_s - span_s); t <= sc.time_s + span_s; t += 60.0) {
+    const SolarWindSample s = wind_->sample(t);
+    sc.solar_wind_history.push_back({t, s.density_m3, s.velocity_m_s.norm(), s.filled});
+  }
+  sc.thrust_history.assign(thrust_history_.begin(), thrust_history_.end());
+  return sc;
+}
+
+void StringSimulation::finish() {
+  write_record();
+  if (writer_) writer_->close();
+}
+
+std::string StringSimulation::output_files() const {
+  if (!writer_) return "";
+  std::string s = writer_->csv_path();
+  const std::string nc = writer_->netcdf_path();
+  if (!nc.empty()) s += (s.empty() ? "" : ", ") + nc;
+  return s;
+}
+
+void StringSimulation::print_summary(std::ostream& out) const {
+  const RigObservables ob = rig_->observables();
+  double tmin = 1e300, tmax = 0, tsum = 0;
+  int n = 0;
+  for (double T : ob.root_tension_N) {
+    if (!std::isfinite(T)) continue;
+    tmin = std::min(tmin, T);
+    tmax = std::max(tmax, T);
+    tsum += T;
+    ++n;
+  }
+  std::ostringstream s;
+  s << std::setprecision(5);
+  s << "summary at t = " << ob.time_s << " s (" << ob.time_s / 3600.0 << " h)\n";
+  s << "  delta-v        " << ob.delta_v_m_per_s.norm() << " m/s  ("
+    << ob.delta_v_m_per_s.x() << ", " << ob.delta_v_m_per_s.y() << ", "
+    << ob.delta_v_m_per_s.z() << ")\n";
+  s << "  thrust         " << ob.thrust_N.norm() * 1e3 << " mN  (" << ob.thrust_N.x() * 1e3
+    << ", " << ob.thrust_N.y() * 1e3 << ", " << ob.thrust_N.z() * 1e3 << ")\n";
+  s << "  spin period    " << ob.spin_period_s << " s (target " << options_.spinperiod << " s)\n";
+  if (n > 0)
+    s << "  root tension   mean " << tsum / n * 1e3 << " mN, min " << tmin * 1e3 << " mN, max "
+      << tmax * 1e3 << " mN over " << n << " tethers\n";
+  s << "  solar wind     " << wind_->description() << "\n";
+  s << "  records        " << records_;
+  const std::string files = output_files();
+  if (!files.empty()) s << " in " << files;
+  s << "\n";
+  if (clamped_commands_ > 0)
+    s << "  commands clamped or rejected by the hardware limits: " << clamped_commands_ << "\n";
+  out << s.str();
+}
+
+}  // namespace ves::app

@@ -1,0 +1,99 @@
+// StringSimulation: one string-engine run as sim_node drives it — the rig, its solar wind, the
+// virtual sensors of seed Table 2, the application of flight commands (clamped: the sim is the
+// authority on hardware limits), the user requests from viewers and event scripts, the scene
+// for viewers and the time-series output. No DDS here: the pacing loop (run_string.cpp) moves
+// Sensors and Actuators between this class and a flight algorithm, in-process or over DDS.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <ostream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "environment/solar_wind.hpp"
+#include "io/event_script.hpp"
+#include "io/key_bindings.hpp"
+#include "io/options.hpp"
+#include "io/timeseries_writer.hpp"
+#include "messages.hpp"
+#include "physics/string/string_rig.hpp"
+
+namespace ves::app {
+
+// The string engine's parameters from the run options (names are the same).
+StringRigParams string_rig_params(const io::SimOptions& o);
+// The hardware limits a flight node is told (and the sim clamps to).
+HardwareLimitsData hardware_limits(const io::SimOptions& o);
+
+class StringSimulation {
+ public:
+  // Builds the rig, the solar wind, the event script and the output files. Throws
+  // std::invalid_argument / io::OptionError / SolarWindDataMissing / io::EventScriptError with
+  // a message for the user.
+  explicit StringSimulation(const io::SimOptions& options, bool write_outputs = true);
+
+  double time() const { return rig_->get_time(); }
+  const io::SimOptions& options() const { return options_; }
+  const StringRig& rig() const { return *rig_; }
+  const HardwareLimitsData& limits() const { return limits_; }
+  const SolarWind& solar_wind() const { return *wind_; }
+
+  // Virtual sensors at the current time, for tick k (docs/sensors.md).
+  SensorsData sensors(std::uint64_t tick);
+  // Applies the commands of one tick in call order, clamped to the hardware limits. Returns the
+  // number of commands that were clamped or rejected.
+  int apply(const ActuatorsData& actuators);
+
+  // Events of the script due at or before t [s] (cut tether, requests, keys, commands); returns
+  // false when a `stop` event was reached.
+  bool handle_due_events(double t_s);
+  // A key from a viewer or an event script (its default meaning; Lua models are elsewhere).
+  void handle_key(const std::string& key, const std::string& source);
+  const io::UserRequestState& requests() const { return requests_; }
+  // Events that happened since the last call (for the Events topic and the log).
+  std::vector<EventData> take_events();
+
+  // Advances the rig to t_end [s], writing output records at every multiple of dt_output.
+  void advance_to(double t_end_s);
+
+  // Scene for viewers (positions relative to the spacecraft).
+  SceneData scene(std::uint64_t tick) const;
+
+  // Writes the final record (if not on the grid) and closes the outputs.
+  void finish();
+  // A short summary of what was computed.
+  void print_summary(std::ostream& out) const;
+  std::string output_files() const;
+
+ private:
+  void write_record();
+  void record_event(const std::string& kind, const std::string& text);
+  void apply_command_event(const io::Event& e);
+  double noisy(double value, double rel);
+  Vec3d noisy_direction(const Vec3& unit);
+
+  io::SimOptions options_;
+  HardwareLimitsData limits_;
+  std::shared_ptr<SolarWind> wind_;
+  std::unique_ptr<StringRig> rig_;
+  io::EventScript events_;
+  io::UserRequestState requests_;
+  std::unique_ptr<io::TimeSeriesWriter> writer_;
+  double next_output_s_ = 0.0;
+  double last_record_s_ = -1.0;
+  // Gun and potentiometer settings (applied to the electric model).
+  double gun_current_A_ = 0.0, gun_voltage_V_ = 0.0;
+  std::vector<double> resistance_Ohm_;
+  std::string message_;
+  std::vector<EventData> pending_events_;
+  std::deque<ThrustSampleData> thrust_history_;
+  std::mt19937_64 noise_rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  std::size_t records_ = 0;
+  int clamped_commands_ = 0;
+};
+
+}  // namespace ves::app
