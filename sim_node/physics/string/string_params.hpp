@@ -1,0 +1,93 @@
+// Parameters of the string engine (VESVISION-v2 tether rig). Field names are exactly the
+// option names of the seed's Table 1 so that the options parser (io/options) can fill them;
+// the defaults are Table 1's. Fields marked "extra" are documented additions of this engine
+// (docs/string_engine.md).
+#pragma once
+
+#include "physics/common/vec3.hpp"
+
+namespace ves {
+
+struct StringRigParams {
+  // --- rig geometry and discretisation ---
+  int Nw = 70;           // number of main tethers
+  int Np = 30;           // discretisation points per main tether (root and tip included)
+  int Npaux = -1;        // points per auxiliary tether (-1: derived from Np and the length)
+  double L0init = 20e3;  // initial main tether length [m]
+  double CFL = 0.7;      // Courant number of the longitudinal wave over the shortest segment
+
+  // --- main tether material (Hoytether: see hoytether_angle) ---
+  double rw = 1.8e-5;                  // wire radius [m]
+  double rhow = 2.7e3;                 // material density [kg/m^3]
+  double Young = 7.2e10;               // Young modulus [Pa]
+  double material_damping = 5e-4;      // fraction of critical damping of the grid-scale mode [-]
+  double hoytether_angle = 30.0;       // angle of the secondary line to the primary line [deg]
+  double thermal_expansion = 2.31e-5;  // linear thermal expansion coefficient [1/K]
+
+  // --- masses ---
+  double endmass = 0.3;                // Remote Unit mass at each tip [kg]
+  double endmass1_factor = 1.0;        // factor on the endmass of tether 1 (numbering from 0)
+  bool endmassmethod_explicit = true;  // true: point mass; false: tip enhancement of lambda
+  double scmass = 1e3;                 // spacecraft (dry) mass [kg]
+  double sc_radius = 1.0;              // spacecraft radius; tethers attach on its surface [m]
+
+  // --- spin ---
+  double spinperiod = 2500.0;      // target spin period [s]
+  double t_forced_spinup = 480.0;  // duration of the smooth forced spin-up [s] (0: start spun)
+
+  // --- auxiliary tethers (tip i to tip i+1) ---
+  bool auxtethers = false;
+  double auxmidmass = 0.0;                  // point mass at the middle of each auxtether [kg]
+  double auxtether_lengthcoeff = 1.0;       // rest length / nominal arc length between tips
+  bool circular_initial_auxtethers = true;  // initial shape: circular arc (else straight chord)
+  bool exclude_auxtether1 = false;          // leave out auxtether number 1 (tip 1 to tip 2)
+  double rwauxrel = 1.0, rhowauxrel = 1.0, Youngauxrel = 1.0;
+
+  // --- extra tethers (radially outward from the Remote Units) ---
+  bool extratethers = false;
+  double extratether_rel_length = 0.5;  // length relative to the main tether
+  double extraendmass = 0.15;           // point mass at each extratether tip [kg]
+  bool exclude_extratether1 = false;
+  double rwextrarel = 1.0, rhowextrarel = 1.0, Youngextrarel = 1.0;
+
+  // --- reels ---
+  double reel_minspeed = -0.1;        // min outlet speed (negative: reeling in) [m/s]
+  double reel_maxspeed = 0.1;         // max outlet speed [m/s]
+  double reel_maxacc = 0.1;           // max outlet acceleration [m/s^2]
+  double reel_capacity_factor = 1.5;  // extra: each reel holds this x its initial length [-]
+  double reel_min_outlet_rel = 0.05;  // extra: a reel is "full" at this x initial length [-]
+
+  // --- constant solar wind and tether voltage (replaced by environment/electric later) ---
+  double nSW = 7.3e6;            // density at 1 au [1/m^3] (scaled as 1/r_AU^2)
+  double vSW = 400e3;            // speed [m/s]
+  double r_AU = 1.0;             // solar distance [au]
+  double SWangle = 0.0;          // wind direction turned about +z [deg]
+  double tether_voltage = 20e3;  // extra: main tether potential [V] (aux/extra tethers: 0 V)
+
+  // --- thermal hook ---
+  double thermal_T_ref = 293.15;  // extra: temperature at which the rest length is nominal [K]
+
+  // --- spacecraft rigid body (attitude computed without back-reaction) ---
+  Vec3 sc_inertia = Vec3::Zero();  // extra: principal inertia [kg m^2]; zero: 2/5 m R^2 sphere
+
+  // --- execution ---
+  // extra: use OpenMP threads only for rigs with at least this many points. 8192 keeps the
+  // default rig (2100 points) serial, the fastest measured on the shared 2-core machine.
+  long omp_min_nodes = 8192;
+};
+
+// Throws std::invalid_argument naming the option, its value and the reason when a value is
+// impossible (negative mass, Np < 2, CFL outside (0,1), ...).
+void validate_string_rig_params(const StringRigParams& p);
+
+// Effective line properties of a Hoytether made of one primary line and one secondary line at
+// angle theta to it (same wire): lambda = rho pi rw^2 (1 + 1/cos theta); axial stiffness
+// EA = E pi rw^2 (1 + cos^3 theta). See docs/string_engine.md.
+struct LineProperties {
+  double lambda_kg_per_m = 0.0;  // line density
+  double EA_N = 0.0;             // axial stiffness
+  double wave_speed_m_per_s() const;
+};
+LineProperties hoytether_line(double rw_m, double rho_kg_m3, double young_Pa, double angle_deg);
+
+}  // namespace ves
