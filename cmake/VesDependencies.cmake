@@ -1,11 +1,12 @@
 # Finds every dependency of vesvision. A missing one stops configure with the Debian package
 # that provides it (scripts/install-deps installs them all).
 
+# ves_require(FOUND_VAR "what" debian-package [note]): stops configure naming the package.
 macro(ves_require found what debian_package)
   if(NOT ${found})
     message(FATAL_ERROR
       "vesvision: ${what} not found. Install the Debian package '${debian_package}' "
-      "(apt-get install ${debian_package}) or run scripts/install-deps.")
+      "(apt-get install ${debian_package}) or run scripts/install-deps. ${ARGN}")
   endif()
 endmacro()
 
@@ -18,7 +19,8 @@ find_package(Eigen3 3.3 QUIET NO_MODULE)
 ves_require(Eigen3_FOUND "Eigen 3" "libeigen3-dev")
 
 find_package(OpenMP QUIET COMPONENTS CXX C)
-ves_require(OpenMP_CXX_FOUND "OpenMP" "libomp-dev (or a compiler with OpenMP support)")
+ves_require(OpenMP_CXX_FOUND "OpenMP" "libomp-dev"
+            "(With GCC, OpenMP comes with g++ (libgomp): install 'build-essential'.)")
 
 pkg_check_modules(LUA QUIET IMPORTED_TARGET lua5.4)
 ves_require(LUA_FOUND "Lua 5.4" "liblua5.4-dev")

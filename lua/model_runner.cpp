@@ -197,7 +197,7 @@ std::unique_ptr<BuiltInOutput> make_output(lua_State* L, BodiesEngine& engine,
     columns.push_back({c + "_r", "m", label + " centre of mass position", 3, "xyz"});
     columns.push_back({c + "_v", "m/s", label + " centre of mass velocity", 3, "xyz"});
     if (rigid) {
-      columns.push_back({c + "_q", "1", label + " attitude quaternion (s,x,y,z)", 4, "quaternion"});
+      columns.push_back({c + "_q", "1", label + " attitude quaternion (s x y z)", 4, "quaternion"});
       columns.push_back({c + "_L", "N m s", label + " angular momentum", 3, "xyz"});
     }
   }
@@ -298,7 +298,18 @@ void ModelRunner::load_string(const std::string& code, const std::string& chunk_
   protected_call(L_, 0, 0);
 }
 
-bool ModelRunner::keypress(char key, double t) {
+namespace {
+// The table's name of a key ("Esc" for ASCII 27); other keys are their own name.
+std::string table_key(const std::string& key) {
+  return key == "\x1b" ? std::string("Esc") : key;
+}
+// What the script's vesKeypressHandler gets: a one-length string for characters and Esc.
+std::string script_key(const std::string& key) {
+  return key == "Esc" ? std::string("\x1b") : key;
+}
+}  // namespace
+
+bool ModelRunner::keypress(const std::string& key_name, double t) {
   if (!L_) return false;
   const int type = lua_getglobal(L_, "vesKeypressHandler");
   if (type == LUA_TNIL) {
@@ -310,8 +321,8 @@ bool ModelRunner::keypress(char key, double t) {
     lua_pop(L_, 1);
     throw ScriptError("vesKeypressHandler is a " + got + ", not a function");
   }
-  const char text[2] = {key, '\0'};
-  lua_pushlstring(L_, text, 1);
+  const std::string key = script_key(key_name);
+  lua_pushlstring(L_, key.data(), key.size());
   lua_pushnumber(L_, t);
   protected_call(L_, 2, 1);
   if (!lua_isboolean(L_, -1)) {
@@ -325,13 +336,16 @@ bool ModelRunner::keypress(char key, double t) {
   return used;
 }
 
-bool ModelRunner::handle_key(char key) {
+bool ModelRunner::handle_key(const std::string& key) {
   if (keypress(key, engine().time())) return true;
-  if (key == 'q' || key == 27) {  // built-in: quit
-    stop_requested_ = true;
-    return true;
-  }
-  return false;
+  // The default meaning, from the one key table shared with the viewer and event scripts.
+  const std::string name = table_key(key);
+  const io::KeyBinding* b = io::apply_key(name, user_requests_);
+  if (b == nullptr) return false;  // unbound, or a viewer key (q/Esc: the viewer closes)
+  log_ << "vesvision: key '" << name << "' at t = " << number_text(engine().time())
+       << " s: " << b->description
+       << " (recorded; a bodies-engine model has no flight algorithm to read it)\n";
+  return true;
 }
 
 void ModelRunner::step() {
@@ -391,7 +405,7 @@ int ModelRunner::run(const RunOptions& o) {
       eng.set_params(u);
     }
     if (!o.output_path.empty()) output = make_output(L_, eng, o);
-    std::vector<std::pair<double, char>> keys = o.keys;
+    std::vector<std::pair<double, std::string>> keys = o.keys;
     std::size_t next_key = 0;
     std::stable_sort(keys.begin(), keys.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -490,9 +504,10 @@ std::string model_usage(const char* program) {
          "  --restore FILE          after the script ran, restore this dump and continue\n"
          "  --blowup-dump FILE      where the last good state goes if the run blows up\n"
          "                          (default: MODEL_blowup.nc in the working directory)\n"
-         "  --key T:K               deliver key K at the first tick at or after T seconds\n"
-         "                          (vesKeypressHandler, then the built-in 'q' = quit); "
-         "repeatable\n"
+         "  --key T:K               deliver key K (a character, or a name: Esc, Left, ...) at\n"
+         "                          the first tick at or after T seconds: vesKeypressHandler,\n"
+         "                          then the key table's default (q/Esc only close a viewer:\n"
+         "                          the run goes on); repeatable\n"
          "  --quiet                 no summary lines\n"
          "  --help                  this text\n"
          "Exit status: 0 done, 1 script or option error, 2 usage error, 3 blow-up,\n"
@@ -570,12 +585,14 @@ bool parse_run_options(int argc, char** argv, RunOptions* o, std::string* error)
     } else if (a == "--key") {
       const std::string kv = value();
       const std::size_t colon = kv.rfind(':');
-      if (colon == std::string::npos || colon + 2 != kv.size()) {
-        *error = "--key: '" + kv + "' is not T:K (a time and one character)";
+      const std::string key = colon == std::string::npos ? "" : kv.substr(colon + 1);
+      if (key.empty() || (key.size() > 1 && io::find_key_binding(key) == nullptr)) {
+        *error = "--key: '" + kv +
+                 "' is not T:K (a time and one character, or a key name such as Esc or Left)";
         return false;
       }
       if (!number(a, kv.substr(0, colon).c_str(), &x)) return false;
-      o->keys.emplace_back(x, kv[colon + 1]);
+      o->keys.emplace_back(x, key);
     } else if (a == "--quiet") {
       o->quiet = true;
     } else if (!a.empty() && a[0] != '-' && o->model_path.empty()) {

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "io/key_bindings.hpp"
 #include "vesvision_lua.hpp"
 
 struct lua_State;
@@ -23,18 +24,20 @@ class TimeSeriesWriter;
 namespace ves::lua {
 
 struct RunOptions {
-  std::string model_path;                     // the script
-  std::optional<double> tmax_s;               // --tmax: overrides the script's vesSetParams tmax
-  std::string output_path;                    // --output: built-in time series ("" = none)
-  std::string output_format;                  // csv | netcdf | both; "" = from the file extension
-  std::vector<std::string> output_bodies;     // --output-bodies: global names or ids; empty = all
-  std::vector<std::string> output_forces;     // --output-forces: global names (tension columns)
-  std::optional<double> output_interval_s;    // --output-interval; default: dt
-  std::string restore_path;                   // --restore: vesRestoreState after the script ran
-  std::string dump_path;                      // --dump: state at the end (also after a signal)
-  std::string blowup_dump_path;               // --blowup-dump; default MODEL_blowup.nc
-  std::vector<std::pair<double, char>> keys;  // --key T:K: key K delivered at the tick >= T
-  bool quiet = false;                         // --quiet: no progress/summary lines
+  std::string model_path;                   // the script
+  std::optional<double> tmax_s;             // --tmax: overrides the script's vesSetParams tmax
+  std::string output_path;                  // --output: built-in time series ("" = none)
+  std::string output_format;                // csv | netcdf | both; "" = from the file extension
+  std::vector<std::string> output_bodies;   // --output-bodies: global names or ids; empty = all
+  std::vector<std::string> output_forces;   // --output-forces: global names (tension columns)
+  std::optional<double> output_interval_s;  // --output-interval; default: dt
+  std::string restore_path;                 // --restore: vesRestoreState after the script ran
+  std::string dump_path;                    // --dump: state at the end (also after a signal)
+  std::string blowup_dump_path;             // --blowup-dump; default MODEL_blowup.nc
+  // --key T:K: key K (one character, or a key name of io/key_bindings.hpp such as "Esc",
+  // "Left") delivered at the first tick >= T.
+  std::vector<std::pair<double, std::string>> keys;
+  bool quiet = false;  // --quiet: no progress/summary lines
 };
 
 // Exit statuses of run() / run_model_main().
@@ -60,11 +63,19 @@ class ModelRunner {
 
   // Seed Table 4: calls the script's vesKeypressHandler(key, t) if defined and returns its
   // boolean (true: the script used the key); false if there is none. ScriptError on a Lua error
-  // or a non-boolean result.
-  bool keypress(char key, double t);
-  // keypress(), then, if the script did not use the key, the built-in bindings: 'q' or ESC
-  // ends the run. Returns whether anything used the key.
-  bool handle_key(char key);
+  // or a non-boolean result. `key` is one character or a key name of io/key_bindings.hpp; the
+  // script gets a one-length string for characters and for "Esc" (ASCII 27), the name for the
+  // other special keys ("Left", "PageUp", ...).
+  bool keypress(const std::string& key, double t);
+  bool keypress(char key, double t) { return keypress(std::string(1, key), t); }
+  // keypress(), then, if the script did not use the key, its default meaning from the one key
+  // table (io/key_bindings.hpp): a kSim key changes user_requests() (the requests a flight
+  // algorithm would read; a Lua model has none, so they are only recorded and logged); a
+  // kViewer key (q/Esc close the viewer, view keys) means nothing to the simulation, which goes
+  // on. Returns whether anything used the key. A run ends at tmax or on SIGINT/SIGTERM only.
+  bool handle_key(const std::string& key);
+  bool handle_key(char key) { return handle_key(std::string(1, key)); }
+  const io::UserRequestState& user_requests() const { return user_requests_; }
 
   // The whole run (load, optional restore, loop, output, final dump); prints errors to the log
   // and returns a RunStatus (or 128 + signal).
@@ -91,6 +102,7 @@ class ModelRunner {
   std::unique_ptr<ModelContext> context_;
   lua_State* L_ = nullptr;
   bool stop_requested_ = false;
+  io::UserRequestState user_requests_;
 };
 
 // The command-line options (also printed by --help).

@@ -749,6 +749,15 @@ void open_vesvision(lua_State* L, ModelContext* context) {
   lua_pop(L, 2);
 
   context->engine.set_periodic_task([L](double t) { call_periodic_task(L, t); });
+  // The engine's warnings (ignored point-mass offsets, DOP853 stiffness) reach the user, named
+  // by the Lua function where there is one.
+  context->engine.set_warning_handler([context](const std::string& message) {
+    const std::string engine_call = "define_interaction_force: ";
+    if (message.compare(0, engine_call.size(), engine_call) == 0)
+      warn_once(*context, engine_message(kDefineForce, message));
+    else
+      warn_once(*context, message);
+  });
 }
 
 }  // namespace ves::lua

@@ -1,10 +1,12 @@
 // Every function of seed Tables 3-4 called from Lua, with its effect checked in the engine (or
 // read back from Lua), and the errors a user will make.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <sstream>
 
+#include "environment/solar_wind.hpp"
 #include "lua/lua_test_util.hpp"
 #include "physics/bodies/rigid_body.hpp"
 
@@ -208,10 +210,27 @@ TEST_F(LuaApi, KeypressHandlerTakesPrecedenceOverBuiltInKeys) {
   EXPECT_FALSE(r.keypress('a', 2.0));
   EXPECT_EQ(eval_string(r, "keys"), "q1.5a2.0");
   EXPECT_TRUE(r.handle_key('q'));
-  EXPECT_FALSE(r.stop_requested());  // the script used 'q': the built-in quit did not run
-  run("function vesKeypressHandler(key, t) return false end");
-  EXPECT_TRUE(r.handle_key('q'));
-  EXPECT_TRUE(r.stop_requested());
+  EXPECT_FALSE(r.stop_requested());
+  // Without the script using them, keys take their meaning from io/key_bindings: 'd' (scope
+  // kSim) toggles the damping-mode request; q/Esc (scope kViewer) only close a viewer, so the
+  // simulation neither stops nor changes.
+  run(R"(
+    got = {}
+    function vesKeypressHandler(key, t) got[#got+1] = key; return key == "d" and USE_D == true end
+  )");
+  EXPECT_TRUE(r.handle_key('d'));
+  EXPECT_TRUE(r.user_requests().damping_mode);
+  EXPECT_NE(log.str().find("key 'd'"), std::string::npos) << log.str();
+  EXPECT_FALSE(r.handle_key('q'));
+  EXPECT_FALSE(r.handle_key("Esc"));
+  EXPECT_FALSE(r.handle_key('\x1b'));
+  EXPECT_FALSE(r.stop_requested());
+  EXPECT_EQ(eval_number(r, "#got"), 4.0);
+  EXPECT_EQ(eval_string(r, "got[3] == '\\27' and got[4] == '\\27'"), "true");  // one-length
+  run("USE_D = true");
+  EXPECT_TRUE(r.handle_key('d'));  // the script took it: the request is unchanged
+  EXPECT_TRUE(r.user_requests().damping_mode);
+  EXPECT_FALSE(r.handle_key('Z'));  // unbound
   run("function vesKeypressHandler(key, t) return 1 end");
   try {
     r.keypress('z', 0.0);
@@ -301,6 +320,78 @@ TEST_F(LuaApi, ErrorInThePeriodicTaskStopsTheStepWithATraceback) {
     EXPECT_NE(m.find("stack traceback"), std::string::npos) << m;
   }
   EXPECT_EQ(r.engine().time(), 0.0);
+}
+
+// The engine's warnings reach the user of the Lua layer (printed), not only a counter.
+TEST_F(LuaApi, EngineWarningsArePrinted) {
+  run(R"(
+    vesSetParams({eps_rel=1e-6, eps_abs=1e-6})
+    a = vesCreateBody("pointmass", {mass=1})
+    b = vesCreateBody("pointmass", {mass=1, rCM={1.5,0,0}, v={1e-3,0,0}})
+    -- an offset on a point mass (the seed's API allows it): accepted, attached at the CM
+    f = vesDefineInteractionForce(a, b, {0,0.2,0}, {0,0,0},
+                                  {springconst=10, r0=1, dampconst=2000})
+    vesSetExternalForce(a, {-10,0,0}); vesSetExternalForce(b, {10,0,0})  -- keeps it taut
+  )");
+  EXPECT_NE(log.str().find("warning: vesDefineInteractionForce: rA"), std::string::npos)
+      << log.str();
+  EXPECT_NE(log.str().find("ignored"), std::string::npos) << log.str();
+  EXPECT_EQ(r.engine().model().force_count(), 1u);
+  // A stiff damper (fast mode -4000 1/s): DOP853's stiffness detection fires; it is printed.
+  for (int s = 0; s < 8 && log.str().find("stiff") == std::string::npos; ++s) r.step();
+  EXPECT_NE(log.str().find("vesvision: warning: step: Dop853: the problem seems to become stiff"),
+            std::string::npos)
+      << log.str();
+}
+
+// A Lua model big enough for the parallel right-hand side (>= 256 bodies + forces): bitwise the
+// same state for 1 and 2 OpenMP threads.
+TEST(LuaThreads, ChainModelIsBitwiseIdenticalForOneAndTwoThreads) {
+  const char* model = R"(
+    vesSetParams({dt=0.2, planetGM=1e3})
+    prev = vesCreateBody("box", {mass=5, boxsize={1,1,1}, rCM={100,0,0}, omega={0,0,0.05}})
+    for i = 1, 200 do
+      local b = vesCreateBody("pointmass", {mass=1, rCM={100 + i, 0.01*math.sin(i), 0},
+                                           v={0, 0.05*i, 0}})
+      vesDefineInteractionForce(prev, b, i == 1 and {0.5,0,0} or {0,0,0}, {0,0,0},
+                                {springconst=5, r0=0.95, dampconst=0.01,
+                                 rel_lossmodulus = (i % 4 == 0) and 0.02 or 0})
+      prev = b
+    end
+    function vesPeriodicTask(t) vesSetExternalForce(prev, {1e-3*math.cos(t), 0, 0}) end
+  )";
+  std::uint64_t hash[2] = {0, 0};
+  for (int threads = 1; threads <= 2; ++threads) {
+    omp_set_num_threads(threads);
+    std::ostringstream log;
+    ModelRunner r(log);
+    r.load_string(model, "chain.lua");
+    r.run_until(0.6);
+    EXPECT_EQ(r.engine().time(), 0.6000000000000001);  // three ticks of 0.2 s
+    EXPECT_GT(r.engine().integrator().counters().n_accepted, 3);
+    hash[threads - 1] = r.engine().state_hash();
+  }
+  omp_set_num_threads(2);
+  EXPECT_EQ(hash[0], hash[1]);
+}
+
+// vesGetSolarWind(t) samples the configured wind at solarwind_startepoch + t seconds.
+TEST_F(LuaApi, SolarWindIsSampledAtStartEpochPlusT) {
+  class RampWind : public SolarWind {
+   public:
+    SolarWindSample sample(double t_s) const override {
+      SolarWindSample s;
+      s.density_m3 = 1e6 + t_s;
+      s.velocity_m_s = Vec3(4e5, t_s, 0);
+      return s;
+    }
+    std::string description() const override { return "ramp"; }
+  };
+  r.context().solar_wind = std::make_shared<RampWind>();
+  run("vesSetParams({solarwind_startepoch=100}); rho, v = vesGetSolarWind(5)");
+  EXPECT_EQ(eval_number(r, "rho"), 1e6 + 105);
+  EXPECT_EQ(eval_number(r, "v[2]"), 105.0);
+  EXPECT_NE(error_of(r, "vesGetSolarWind(0/0)").find("vesGetSolarWind"), std::string::npos);
 }
 
 }  // namespace

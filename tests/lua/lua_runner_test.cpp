@@ -3,6 +3,7 @@
 // clear errors; SIGTERM ends cleanly (script files flushed); script errors and blow-ups give a
 // message and a non-zero status; the built-in output writes the chosen bodies.
 #include <gtest/gtest.h>
+#include <netcdf.h>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -74,10 +75,17 @@ end
 std::vector<double> all_doubles(const std::string& file) {
   io::StateFileReader r(file);
   std::vector<double> v;
-  for (const char* name : {"time", "delta_v", "body.state", "body.external_force",
-                           "force.internal_state", "integrator.k1", "integrator.real"}) {
+  for (const char* name :
+       {"time", "delta_v", "body.state", "body.external_force", "force.internal_state",
+        "integrator.k1", "integrator.real", "integrator.y_fsal", "params", "force.params"}) {
     const std::vector<double> a = r.get_doubles(name);
     v.insert(v.end(), a.begin(), a.end());
+  }
+  // The integer state too (steps, ids, the integrator's counters and stiffness memory), as
+  // doubles: they are small enough to be exact.
+  for (const char* name : {"steps_done", "next_ids", "integrator.int"}) {
+    const std::vector<std::int64_t> a = r.get_int64s(name);
+    for (std::int64_t x : a) v.push_back(static_cast<double>(x));
   }
   return v;
 }
@@ -134,7 +142,7 @@ TEST_F(LuaRunner, BadDumpFilesGiveClearLuaErrors) {
   EXPECT_EQ(other.engine().model().body_count(), 1u);  // unchanged
 }
 
-TEST_F(LuaRunner, SigtermEndsCleanlyAndFlushesTheScriptsFiles) {
+TEST_F(LuaRunner, SigtermAndSigintEndCleanlyAndFlushTheScriptsFiles) {
   write("forever.lua", R"(
     a = vesCreateBody("pointmass", {mass=1})
     vesSetParams({dt=0.01})
@@ -142,28 +150,31 @@ TEST_F(LuaRunner, SigtermEndsCleanlyAndFlushesTheScriptsFiles) {
     n = 0
     function vesPeriodicTask(t) n = n + 1; fp:write(string.format("line %d\n", n)) end
   )");
-  const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    if (::chdir(dir.c_str()) != 0) ::_exit(99);
-    ::execl(VES_LUA_RUN, VES_LUA_RUN, "forever.lua", "--quiet", static_cast<char*>(nullptr));
-    ::_exit(98);
+  for (const int signo : {SIGTERM, SIGINT}) {
+    fs::remove(path("out.txt"));
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      if (::chdir(dir.c_str()) != 0) ::_exit(99);
+      ::execl(VES_LUA_RUN, VES_LUA_RUN, "forever.lua", "--quiet", static_cast<char*>(nullptr));
+      ::_exit(98);
+    }
+    // Wait until the script has written more than one stdio buffer, then stop it.
+    for (int i = 0;
+         i < 200 && (!fs::exists(path("out.txt")) || fs::file_size(path("out.txt")) < 9000); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    ::kill(pid, signo);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status)) << signo;
+    EXPECT_EQ(WEXITSTATUS(status), 128 + signo);
+    const std::string text = read("out.txt");
+    ASSERT_FALSE(text.empty());
+    EXPECT_EQ(text.back(), '\n');  // the last line is complete: the file was closed, not cut
+    const std::size_t last = text.rfind("line ", text.size() - 2);
+    const long n = std::strtol(text.c_str() + last + 5, nullptr, 10);
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), n);  // every line up to the last
   }
-  // Wait until the script has written more than one stdio buffer, then stop it.
-  for (int i = 0;
-       i < 200 && (!fs::exists(path("out.txt")) || fs::file_size(path("out.txt")) < 9000); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  ::kill(pid, SIGTERM);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
-  const std::string text = read("out.txt");
-  ASSERT_FALSE(text.empty());
-  EXPECT_EQ(text.back(), '\n');  // the last line is complete: the file was closed, not cut
-  const std::size_t last = text.rfind("line ", text.size() - 2);
-  const long n = std::strtol(text.c_str() + last + 5, nullptr, 10);
-  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), n);  // every line up to the last
 }
 
 TEST_F(LuaRunner, ScriptErrorGivesFileLineTracebackAndNonZeroStatus) {
@@ -224,6 +235,93 @@ TEST_F(LuaRunner, BuiltInOutputOfChosenBodiesAtAnInterval) {
   EXPECT_EQ(n, 6);  // t = 0, 2, ..., 10
   EXPECT_NE(run("free.lua --tmax 1 --output t.csv --output-bodies nothing", &out), 0);
   EXPECT_NE(out.find("nothing"), std::string::npos) << out;
+}
+
+// A variable of a netCDF file, flattened, with its shape in *shape (empty when missing).
+std::vector<double> netcdf_variable(const std::string& file, const char* name,
+                                    std::vector<std::size_t>* shape) {
+  shape->clear();
+  int ncid = 0, varid = 0, ndims = 0;
+  if (nc_open(file.c_str(), NC_NOWRITE, &ncid) != NC_NOERR) return {};
+  std::vector<double> values;
+  if (nc_inq_varid(ncid, name, &varid) == NC_NOERR &&
+      nc_inq_varndims(ncid, varid, &ndims) == NC_NOERR) {
+    std::vector<int> dims(static_cast<std::size_t>(ndims));
+    nc_inq_vardimid(ncid, varid, dims.data());
+    std::size_t count = 1;
+    for (int d : dims) {
+      std::size_t len = 0;
+      nc_inq_dimlen(ncid, d, &len);
+      shape->push_back(len);
+      count *= len;
+    }
+    values.resize(count);
+    if (count > 0 && nc_get_var_double(ncid, varid, values.data()) != NC_NOERR) values.clear();
+  }
+  nc_close(ncid);
+  return values;
+}
+
+TEST_F(LuaRunner, BuiltInNetcdfOutputOfBodiesAndForceTensions) {
+  // a flies freely at 2 m/s; b and c are so heavy that their spring keeps its tension
+  // k (r - r0) = 2 (3 - 1) = 4 N to far better than 1e-6 over 4 s.
+  write("net.lua",
+        "vesSetParams({dt=0.5})\n"
+        "a = vesCreateBody('pointmass', {mass=1, v={2,0,0}})\n"
+        "heavy = {b = vesCreateBody('pointmass', {mass=1e9, rCM={0,5,0}}),\n"
+        "         c = vesCreateBody('box', {mass=1e9, boxsize={1,1,1}, rCM={0,8,0}})}\n"
+        "spring = vesDefineInteractionForce(heavy.b, heavy.c, {0,0,0}, {0,0,0},\n"
+        "                                   {springconst=2, r0=1})\n");
+  std::string out;
+  ASSERT_EQ(run("net.lua --tmax 4 --output track.nc --output-bodies a,heavy.c "
+                "--output-forces spring --output-interval 1",
+                &out),
+            0)
+      << out;
+  ASSERT_TRUE(fs::exists(path("track.nc"))) << out;
+  EXPECT_FALSE(fs::exists(path("track.csv")));  // .nc -> netCDF only
+  std::vector<std::size_t> shape;
+  const std::vector<double> time = netcdf_variable(path("track.nc"), "time", &shape);
+  ASSERT_EQ(time.size(), 5u);  // t = 0, 1, 2, 3, 4
+  const std::vector<double> ar = netcdf_variable(path("track.nc"), "a_r", &shape);
+  EXPECT_EQ(shape, (std::vector<std::size_t>{5, 3}));
+  const std::vector<double> tension = netcdf_variable(path("track.nc"), "spring_tension", &shape);
+  EXPECT_EQ(shape, (std::vector<std::size_t>{5}));
+  const std::vector<double> cq = netcdf_variable(path("track.nc"), "heavy_c_q", &shape);
+  EXPECT_EQ(shape, (std::vector<std::size_t>{5, 4}));  // rigid: the attitude too
+  ASSERT_EQ(ar.size(), 15u);
+  ASSERT_EQ(tension.size(), 5u);
+  ASSERT_EQ(cq.size(), 20u);
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    EXPECT_EQ(time[i], static_cast<double>(i));
+    EXPECT_NEAR(ar[3 * i], 2.0 * time[i], 1e-12);
+    EXPECT_EQ(ar[3 * i + 1], 0.0);
+    EXPECT_NEAR(tension[i], 4.0, 1e-6);
+    EXPECT_NEAR(cq[4 * i], 1.0, 1e-12);  // not rotating
+  }
+  netcdf_variable(path("track.nc"), "heavy_b_r", &shape);
+  EXPECT_TRUE(shape.empty());  // only the chosen bodies
+}
+
+// The seed's scripts set no tmax: --tmax on the command line overrides the script's. Keys from
+// --key reach vesKeypressHandler, then the key table: 'q'/Esc only close a viewer (the run goes
+// on to tmax), 'd' is a sim request.
+TEST_F(LuaRunner, TmaxOptionOverridesTheScriptAndKeysFollowTheKeyTable) {
+  write("timed.lua",
+        "vesSetParams({dt=0.5, tmax=2})\n"
+        "a = vesCreateBody('pointmass', {mass=1})\n"
+        "fp = io.open('keys.txt', 'w')\n"
+        "function vesKeypressHandler(key, t) fp:write(string.format('%q %g\\n', key, t));"
+        " return false end\n");
+  std::string out;
+  ASSERT_EQ(run("timed.lua", &out), 0) << out;
+  EXPECT_NE(out.find("finished at t = 2 s after 4 steps"), std::string::npos) << out;
+  ASSERT_EQ(run("timed.lua --tmax 3 --key 1:q --key 1.2:Esc --key 2:d", &out), 0) << out;
+  EXPECT_NE(out.find("finished at t = 3 s after 6 steps"), std::string::npos) << out;
+  EXPECT_NE(out.find("key 'd' at t = 2 s"), std::string::npos) << out;
+  EXPECT_EQ(read("keys.txt"), "\"q\" 1\n\"\\27\" 1.5\n\"d\" 2\n");
+  EXPECT_EQ(run("timed.lua --key 1:Nokey", &out), 2);
+  EXPECT_NE(out.find("--key"), std::string::npos) << out;
 }
 
 }  // namespace

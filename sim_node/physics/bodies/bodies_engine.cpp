@@ -102,7 +102,32 @@ ForceHandle BodiesEngine::define_interaction_force(BodyHandle a, BodyHandle b,
                                                    const Vec3& rA_body_m, const Vec3& rB_body_m,
                                                    const InteractionForceProperties& props) {
   // The hysteresis band reaches down to the periodic-task interval unless the script names it.
-  return model_.define_interaction_force(a, b, rA_body_m, rB_body_m, props, params_.dt_s);
+  const ForceHandle force =
+      model_.define_interaction_force(a, b, rA_body_m, rB_body_m, props, params_.dt_s);
+  // The model ignored the offsets of point masses (they have no attitude); say so once.
+  const bool ignored_a =
+      model_.body_data(a).type == BodyType::kPointMass && rA_body_m != Vec3::Zero();
+  const bool ignored_b =
+      model_.body_data(b).type == BodyType::kPointMass && rB_body_m != Vec3::Zero();
+  if (ignored_a || ignored_b) {
+    if (ignored_point_mass_offsets_++ == 0) {
+      const Vec3& offset = ignored_a ? rA_body_m : rB_body_m;
+      std::ostringstream m;
+      m.precision(17);
+      m << "define_interaction_force: " << (ignored_a ? "rA" : "rB") << " = {" << offset.x() << ", "
+        << offset.y() << ", " << offset.z() << "} of point mass " << (ignored_a ? a : b).id
+        << " (interaction force " << force.id
+        << ") is ignored: a point mass has no attitude, so the force acts at its centre of mass "
+           "(further such offsets are ignored without a warning)";
+      warn(m.str());
+    }
+  }
+  return force;
+}
+
+void BodiesEngine::warn(const std::string& message) {
+  warnings_.push_back(message);
+  if (warning_handler_) warning_handler_(message);
 }
 
 void BodiesEngine::redefine_interaction_force(ForceHandle force,
@@ -138,7 +163,16 @@ void BodiesEngine::step(double dt_s) {
   const double t_start = time_s_;
   const double t_end = time_s_ + dt_s;
   double t = t_start;
+  const int stiffness_warnings_before = integrator_.stiffness_warnings();
   const int status = integrator_.advance_to(model_, t, y.data(), t_end);
+  if (integrator_.stiffness_warnings() > stiffness_warnings_before) {
+    const std::string& m = integrator_.last_message();  // "... become stiff at t = T"
+    warn("step: " +
+         (m.find("stiff") != std::string::npos ? m + " s"
+                                               : std::string("Dop853: the problem seems stiff")) +
+         " (DOP853 stiffness detection, HNW IV.2: an explicit method needs many small steps "
+         "here; check the stiffest spring or damper against the step size)");
+  }
   std::optional<std::string> culprit = model_.find_nonfinite_body(y.data());
   if (status != Dop853::kSuccess || culprit) {
     if (!culprit) {  // the state is finite: look for the body whose derivative is not

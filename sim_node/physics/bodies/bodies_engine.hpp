@@ -37,6 +37,8 @@ class BodiesEngine {
  public:
   // Called with the current time [s] at the start of every step, before the integrator.
   using PeriodicTask = std::function<void(double t_s)>;
+  // Receives each warning as it is given (the physics core prints nothing itself).
+  using WarningHandler = std::function<void(const std::string& message)>;
 
   BodiesEngine();
 
@@ -50,7 +52,9 @@ class BodiesEngine {
   void destroy_body(BodyHandle body);  // also removes the forces attached to it
   BodyData body_data(BodyHandle body) const { return model_.body_data(body); }
   void redefine_body_data(BodyHandle body, const BodyDataUpdate& update);
-  // vesDefineInteractionForce; rA, rB in the own frame of A and B [m].
+  // vesDefineInteractionForce; rA, rB in the own frame of A and B [m]. A point mass has no
+  // attitude: its offset is ignored (the force acts at its CM) and a warning is given the
+  // first time this happens in the engine (ignored_point_mass_offsets() counts every case).
   ForceHandle define_interaction_force(BodyHandle a, BodyHandle b, const Vec3& rA_body_m,
                                        const Vec3& rB_body_m,
                                        const InteractionForceProperties& props);
@@ -67,6 +71,14 @@ class BodiesEngine {
   Vec3 delta_v() const { return delta_v_; }
   // vesPeriodicTask. An empty function removes it.
   void set_periodic_task(PeriodicTask task) { periodic_task_ = std::move(task); }
+
+  // --- warnings -------------------------------------------------------------------------
+  // Warnings: an ignored point-mass attachment offset (once per engine), and DOP853's
+  // stiffness detection ("the problem seems to become stiff at t = ...", each time Hairer's
+  // test fires). Each is kept in warnings() and passed to the handler if one is set.
+  void set_warning_handler(WarningHandler handler) { warning_handler_ = std::move(handler); }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  std::size_t ignored_point_mass_offsets() const { return ignored_point_mass_offsets_; }
 
   // --- time stepping --------------------------------------------------------------------
   double time() const { return time_s_; }
@@ -94,6 +106,7 @@ class BodiesEngine {
 
  private:
   Dop853Options integrator_options() const;
+  void warn(const std::string& message);
 
   EngineParams params_;
   BodyModel model_;
@@ -104,6 +117,9 @@ class BodiesEngine {
   Vec3 delta_v_ = Vec3::Zero();
   std::uint64_t integrated_revision_ = ~std::uint64_t{0};  // model revision the FSAL stage saw
   std::vector<double> backup_;                             // state before a step
+  WarningHandler warning_handler_;
+  std::vector<std::string> warnings_;
+  std::size_t ignored_point_mass_offsets_ = 0;
 };
 
 }  // namespace ves

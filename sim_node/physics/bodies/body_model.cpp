@@ -339,12 +339,9 @@ ForceHandle BodyModel::define_interaction_force(BodyHandle a, BodyHandle b, cons
                      std::to_string(a.id) + ")");
   require_finite(call, "rA", rA);
   require_finite(call, "rB", rB);
-  // A point mass has no attitude: an offset attachment would apply the force off the line
-  // through its centre and break angular-momentum conservation.
-  if (!bodies_[ia].rigid() && rA != Vec3::Zero())
-    fail(call, "rA", rA, "must be {0, 0, 0} for a point mass (objA has no attitude)");
-  if (!bodies_[ib].rigid() && rB != Vec3::Zero())
-    fail(call, "rB", rB, "must be {0, 0, 0} for a point mass (objB has no attitude)");
+  // A point mass has no attitude, so an offset has no rotational meaning: the force attaches
+  // at its centre of mass (applying it off the CM line would break angular-momentum
+  // conservation). The seed's API allows any rA/rB; BodiesEngine warns about the ignored offset.
   InteractionForceParams base;
   base.shortest_rateindependent_period_s = default_shortest_period_s;
   Force f;
@@ -352,8 +349,8 @@ ForceHandle BodyModel::define_interaction_force(BodyHandle a, BodyHandle b, cons
   f.spectrum = spectrum_for(f.params, call);
   f.a = ia;
   f.b = ib;
-  f.rA_body_m = rA;
-  f.rB_body_m = rB;
+  f.rA_body_m = bodies_[ia].rigid() ? rA : Vec3::Zero();
+  f.rB_body_m = bodies_[ib].rigid() ? rB : Vec3::Zero();
   // Commit: the Maxwell states (zero: the element springs start relaxed) go at the end.
   f.id = next_force_id_++;
   f.offset = y_.size();

@@ -86,7 +86,7 @@ class BodyModel final : public OdeSystem {
 
   // --- interaction forces ---------------------------------------------------------------
   // default_shortest_period_s: the short end of the hysteresis band unless props name it.
-  // rA (rB) must be zero when A (B) is a point mass.
+  // rA (rB) is ignored (stored as zero: the force acts at the CM) when A (B) is a point mass.
   ForceHandle define_interaction_force(BodyHandle a, BodyHandle b, const Vec3& rA_body_m,
                                        const Vec3& rB_body_m,
                                        const InteractionForceProperties& props,

@@ -8,33 +8,18 @@
 #include <cmath>
 #include <vector>
 
+#include "physics/bodies/bodies_test_util.hpp"
 #include "physics/bodies/model_error.hpp"
 
 namespace {
+
+using ves::test::expect_error;
+using ves::test::point;
 
 using ves::BodiesEngine;
 using ves::BodyHandle;
 using ves::BodyProperties;
 using ves::Vec3;
-
-BodyProperties point(double mass, Vec3 r, Vec3 v = Vec3::Zero()) {
-  BodyProperties p;
-  p.mass = mass;
-  p.rCM = r;
-  p.v = v;
-  return p;
-}
-
-template <typename F>
-void expect_error(F&& f, std::vector<std::string> fragments) {
-  try {
-    f();
-    ADD_FAILURE() << "no ves::ModelError thrown";
-  } catch (const ves::ModelError& e) {
-    const std::string m = e.what();
-    for (const std::string& s : fragments) EXPECT_NE(m.find(s), std::string::npos) << m;
-  }
-}
 
 // A chain of n point masses plus rigid boxes on every 10th link, with hysteresis and
 // damping, in orbit: enough bodies and forces for the parallel path.
@@ -207,6 +192,81 @@ TEST(BodiesEngine, BadHandlesAndTypesAreClearErrors) {
   ves::EngineState bad = e.state();
   bad.time_s = NAN;
   expect_error([&] { e.restore_state(bad); }, {"restore_state", "time"});
+}
+
+// The seed's API allows any rA/rB. A point mass has no attitude, so its offset is ignored (the
+// force acts at its centre of mass) and the engine warns once; a rigid body's offset is used.
+TEST(BodiesEngine, PointMassOffsetsAreIgnoredWithOneWarning) {
+  std::uint64_t hash[2] = {0, 0};
+  for (int with_offsets = 0; with_offsets <= 1; ++with_offsets) {
+    BodiesEngine e;
+    std::vector<std::string> seen;
+    e.set_warning_handler([&](const std::string& m) { seen.push_back(m); });
+    const BodyHandle a = e.create_body("pointmass", point(1.0, Vec3::Zero(), Vec3(0, 0.2, 0)));
+    const BodyHandle b = e.create_body("pointmass", point(2.0, Vec3(1, 0, 0)));
+    BodyProperties bp = point(3.0, Vec3(2, 0, 0));
+    bp.boxsize = Vec3(0.2, 0.4, 0.6);
+    const BodyHandle c = e.create_body("box", bp);
+    ves::InteractionForceProperties fp;
+    fp.springconst = 5.0;
+    fp.r0 = 0.8;
+    const Vec3 off = with_offsets ? Vec3(0, 0.3, -0.1) : Vec3::Zero();
+    e.define_interaction_force(a, b, off, off, fp);
+    // b (point mass) with an offset, c (box) with a real one.
+    e.define_interaction_force(b, c, 2.0 * off, Vec3(-0.1, 0.05, 0), fp);
+    for (int s = 0; s < 6; ++s) e.step();
+    hash[with_offsets] = e.state_hash();
+    EXPECT_EQ(e.model().snapshot().forces[0].rA_body_m, Vec3::Zero());  // stored as used
+    if (with_offsets) {
+      ASSERT_EQ(seen.size(), 1u);  // once, however many offsets were ignored
+      EXPECT_EQ(e.warnings(), seen);
+      EXPECT_EQ(e.ignored_point_mass_offsets(), 2u);
+      for (const char* part :
+           {"define_interaction_force", "rA", "point mass 1", "ignored", "centre of mass"})
+        EXPECT_NE(seen[0].find(part), std::string::npos) << part << " in: " << seen[0];
+    } else {
+      EXPECT_TRUE(seen.empty());
+      EXPECT_EQ(e.ignored_point_mass_offsets(), 0u);
+    }
+  }
+  EXPECT_EQ(hash[0], hash[1]);  // the ignored offsets changed nothing
+}
+
+// DOP853's stiffness detection reaches the user of the engine as a warning, not only as a
+// counter: two 1 kg masses held apart by external forces of 10 N against a spring-damper
+// (k = 10 N/m, D = 2000 N s/m). The tension stays near 10 N (taut, so the damper is linear):
+// the fast mode lambda = -D / mu = -4000 1/s limits the explicit step far below what the slow
+// creep (lambda = -k / D) needs.
+TEST(BodiesEngine, StiffnessDetectionIsAWarning) {
+  BodiesEngine e;
+  std::vector<std::string> seen;
+  e.set_warning_handler([&](const std::string& m) { seen.push_back(m); });
+  ves::EngineParamsUpdate u;
+  u.eps_rel = 1e-6;
+  u.eps_abs = 1e-6;
+  e.set_params(u);
+  const BodyHandle a = e.create_body("pointmass", point(1.0, Vec3::Zero()));
+  const BodyHandle b = e.create_body("pointmass", point(1.0, Vec3(1.5, 0, 0), Vec3(1e-3, 0, 0)));
+  ves::InteractionForceProperties fp;
+  fp.springconst = 10.0;
+  fp.r0 = 1.0;
+  fp.dampconst = 2000.0;
+  e.define_interaction_force(a, b, Vec3::Zero(), Vec3::Zero(), fp);
+  e.set_external_force(a, Vec3(-10, 0, 0));
+  e.set_external_force(b, Vec3(10, 0, 0));
+  for (int s = 0; s < 8 && seen.empty(); ++s) e.step();
+  EXPECT_GE(e.integrator().stiffness_warnings(), 1)
+      << e.integrator().counters().n_accepted << " accepted, "
+      << e.integrator().counters().n_rejected << " rejected";
+  ASSERT_FALSE(seen.empty());
+  EXPECT_EQ(e.warnings(), seen);
+  EXPECT_NE(seen[0].find("stiff at t = "), std::string::npos) << seen[0];
+  EXPECT_NE(seen[0].find("step"), std::string::npos) << seen[0];
+  // A non-stiff run gives none.
+  BodiesEngine calm;
+  calm.create_body("pointmass", point(1.0, Vec3::Zero(), Vec3(1, 0, 0)));
+  for (int s = 0; s < 8; ++s) calm.step();
+  EXPECT_TRUE(calm.warnings().empty());
 }
 
 }  // namespace

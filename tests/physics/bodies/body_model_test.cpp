@@ -8,10 +8,15 @@
 #include <string>
 #include <vector>
 
+#include "physics/bodies/bodies_test_util.hpp"
 #include "physics/bodies/model_error.hpp"
 #include "physics/bodies/rigid_body.hpp"
 
 namespace {
+
+using ves::test::box;
+using ves::test::expect_error;
+using ves::test::point;
 
 using ves::BodyHandle;
 using ves::BodyModel;
@@ -21,38 +26,10 @@ using ves::Vec3;
 
 constexpr double kPi = 3.141592653589793;
 
-BodyProperties point(double mass, Vec3 r, Vec3 v = Vec3::Zero()) {
-  BodyProperties p;
-  p.mass = mass;
-  p.rCM = r;
-  p.v = v;
-  return p;
-}
-
-BodyProperties box(double mass, Vec3 size, Vec3 r = Vec3::Zero()) {
-  BodyProperties p;
-  p.mass = mass;
-  p.boxsize = size;
-  p.rCM = r;
-  return p;
-}
-
 std::vector<double> rhs(BodyModel& m, double t) {
   std::vector<double> d(m.dimension());
   m.derivative(t, m.state().data(), d.data());
   return d;
-}
-
-// Expects a ves::ModelError whose message contains every fragment.
-template <typename F>
-void expect_error(F&& f, std::vector<std::string> fragments) {
-  try {
-    f();
-    ADD_FAILURE() << "no ves::ModelError thrown";
-  } catch (const ves::ModelError& e) {
-    const std::string m = e.what();
-    for (const std::string& s : fragments) EXPECT_NE(m.find(s), std::string::npos) << m;
-  }
 }
 
 TEST(BodyModel, InertiaFromShape) {
@@ -308,8 +285,6 @@ TEST(BodyModel, BadInputIsRejectedAndChangesNothing) {
   fp.springconst = -1.0;
   expect_error([&] { m.define_interaction_force(a, b, Vec3::Zero(), Vec3::Zero(), fp, 0.5); },
                {"define_interaction_force", "springconst = -1"});
-  expect_error([&] { m.define_interaction_force(a, b, Vec3(0, 0.1, 0), Vec3::Zero(), {}, 0.5); },
-               {"define_interaction_force", "rA", "point mass"});
   expect_error([&] { m.define_interaction_force(a, a, Vec3::Zero(), Vec3::Zero(), {}, 0.5); },
                {"same body"});
   expect_error(
