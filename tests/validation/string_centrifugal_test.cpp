@@ -17,6 +17,8 @@ TEST(StringCentrifugal, TensionProfileAfterSpinUpWithin1Percent) {
   p.Nw = 2;           // symmetric: the hub stays on the axis
   p.Np = 30;
   p.nSW = 0.0;
+  p.electric_model = false;  // mechanical reference: fixed potential,
+  p.thermal_model = false;   // no thermal expansion
   p.material_damping = 0.02;
   StringRig rig(p);
   rig.advance_to(p.t_forced_spinup + 100.0);
@@ -52,7 +54,9 @@ TEST(StringCentrifugal, SteadySpinStartIsStationary) {
   p.Nw = 3;
   p.Np = 30;
   p.nSW = 0.0;
-  p.t_forced_spinup = 0.0;  // start in the discrete equilibrium
+  p.electric_model = false;  // mechanical reference: fixed potential,
+  p.thermal_model = false;   // no thermal expansion
+  p.t_forced_spinup = 0.0;   // start in the discrete equilibrium
   p.material_damping = 0.0;
   StringRig rig(p);
   const double T0 = rig.get_tension(0), Tt = rig.get_tip_tension(0);

@@ -27,6 +27,8 @@ std::vector<Vec3> solve(int segments, double t_end, double dt16) {
   p.t_forced_spinup = 0.0;
   p.material_damping = 0.0;
   p.nSW = 0.0;
+  p.electric_model = false;  // mechanical reference: fixed potential,
+  p.thermal_model = false;   // no thermal expansion
   StringRig rig(p);
   StringRigState& s = rig.mutable_state();
   const StringInfo& si = rig.string_info(0);

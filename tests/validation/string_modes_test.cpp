@@ -35,6 +35,8 @@ Series run_and_record(double tip_mass_ratio, int np, int n_periods, int samples_
   // out-of-plane grid modes) within a few spin periods; the damping ratio it gives the low modes
   // is ~1e-5, far below the 1 % tolerance.
   p.nSW = 0.0;
+  p.electric_model = false;  // mechanical reference: fixed potential,
+  p.thermal_model = false;   // no thermal expansion
   const LineProperties lp = hoytether_line(p.rw, p.rhow, p.Young, p.hoytether_angle);
   p.endmass = tip_mass_ratio * lp.lambda_kg_per_m * p.L0init;
   StringRig rig(p);

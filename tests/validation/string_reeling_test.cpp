@@ -27,6 +27,8 @@ TEST(StringReeling, SpinFollowsAngularMomentumConservation) {
   p.spinperiod = 250.0;
   p.t_forced_spinup = 0.0;
   p.nSW = 0.0;
+  p.electric_model = false;  // mechanical reference: fixed potential,
+  p.thermal_model = false;   // no thermal expansion
   p.reel_maxspeed = 0.5;
   p.reel_minspeed = -0.5;
   p.reel_maxacc = 0.01;

@@ -27,6 +27,8 @@ StringRigParams taut_string_params(double hoy_angle) {
   p.t_forced_spinup = 0.0;
   p.material_damping = 0.0;
   p.nSW = 0.0;
+  p.electric_model = false;  // mechanical reference: fixed potential,
+  p.thermal_model = false;   // no thermal expansion
   return p;
 }
 

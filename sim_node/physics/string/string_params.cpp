@@ -46,7 +46,7 @@ void validate_string_rig_params(const StringRigParams& p) {
   require_finite("hoytether_angle", p.hoytether_angle);
   if (p.hoytether_angle < 0.0 || p.hoytether_angle >= 85.0)
     fail("hoytether_angle", p.hoytether_angle, "must be in [0, 85) degrees");
-  require_nonnegative("thermal_expansion", p.thermal_expansion);
+  require_finite("thermal_expansion", p.thermal_expansion);  // negative for e.g. aramid
   require_nonnegative("endmass", p.endmass);
   require_nonnegative("endmass1_factor", p.endmass1_factor);
   require_positive("scmass", p.scmass);
@@ -68,12 +68,39 @@ void validate_string_rig_params(const StringRigParams& p) {
   if (p.reel_minspeed > 0.0) fail("reel_minspeed", p.reel_minspeed, "must be <= 0");
   if (p.reel_maxspeed < 0.0) fail("reel_maxspeed", p.reel_maxspeed, "must be >= 0");
   require_positive("reel_maxacc", p.reel_maxacc);
-  require_finite("reel_capacity_factor", p.reel_capacity_factor);
-  if (p.reel_capacity_factor < 1.0)
-    fail("reel_capacity_factor", p.reel_capacity_factor, "must be >= 1 (reel holds the tether)");
-  require_finite("reel_min_outlet_rel", p.reel_min_outlet_rel);
-  if (!(p.reel_min_outlet_rel > 0.0 && p.reel_min_outlet_rel <= 1.0))
-    fail("reel_min_outlet_rel", p.reel_min_outlet_rel, "must be in (0, 1]");
+  require_positive("reel_capacity", p.reel_capacity);
+  require_nonnegative("reel_stored_init", p.reel_stored_init);
+  if (p.reel_stored_init > p.reel_capacity)
+    fail("reel_stored_init", p.reel_stored_init, "must be <= reel_capacity (the reel overflows)");
+  require_positive("reel_min_leader", p.reel_min_leader);
+  if (p.reel_min_leader > p.L0init)
+    fail("reel_min_leader", p.reel_min_leader, "must be <= L0init (the initial outlet)");
+  require_positive("electric_dt", p.electric_dt);
+  require_nonnegative("tether_voltage", p.tether_voltage);
+  require_nonnegative("resistivity", p.resistivity);
+  require_nonnegative("max_resistance", p.max_resistance);
+  require_nonnegative("gun_maxcurrent", p.gun_maxcurrent);
+  require_nonnegative("gun_maxvoltage", p.gun_maxvoltage);
+  require_nonnegative("gun_perveance", p.gun_perveance);
+  require_nonnegative("gun_maxpower", p.gun_maxpower);
+  require_nonnegative("gun_rel_energywidth", p.gun_rel_energywidth);
+  require_nonnegative("gun_min_energywidth", p.gun_min_energywidth);
+  require_finite("gun_initial_current", p.gun_initial_current);
+  require_positive("thermal_dt", p.thermal_dt);
+  require_finite("thermal_alpha", p.thermal_alpha);
+  if (p.thermal_alpha < 0.0 || p.thermal_alpha > 1.0)
+    fail("thermal_alpha", p.thermal_alpha, "must be in [0, 1]");
+  require_finite("thermal_epsilon", p.thermal_epsilon);
+  if (!(p.thermal_epsilon > 0.0) || p.thermal_epsilon > 1.0)
+    fail("thermal_epsilon", p.thermal_epsilon, "must be in (0, 1]");
+  require_positive("wire_heat_capacity", p.wire_heat_capacity);
+  require_nonnegative("solar_constant", p.solar_constant);
+  require_positive("thermal_T_ref", p.thermal_T_ref);
+  require_positive("rwstar", p.rwstar);
+  require_positive("coulomb_dt", p.coulomb_dt);
+  if (p.coulomb_neighbours < 1) fail("coulomb_neighbours", p.coulomb_neighbours, "must be >= 1");
+  require_finite("coulomb_shielding_radius", p.coulomb_shielding_radius);
+  require_positive("electron_temperature_eV", p.electron_temperature_eV);
   require_nonnegative("nSW", p.nSW);
   require_nonnegative("vSW", p.vSW);
   require_positive("r_AU", p.r_AU);

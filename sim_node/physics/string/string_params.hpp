@@ -51,21 +51,58 @@ struct StringRigParams {
   double rwextrarel = 1.0, rhowextrarel = 1.0, Youngextrarel = 1.0;
 
   // --- reels ---
-  double reel_minspeed = -0.1;        // min outlet speed (negative: reeling in) [m/s]
-  double reel_maxspeed = 0.1;         // max outlet speed [m/s]
-  double reel_maxacc = 0.1;           // max outlet acceleration [m/s^2]
-  double reel_capacity_factor = 1.5;  // extra: each reel holds this x its initial length [-]
-  double reel_min_outlet_rel = 0.05;  // extra: a reel is "full" at this x initial length [-]
+  double reel_minspeed = -0.1;  // min outlet speed (negative: reeling in) [m/s]
+  double reel_maxspeed = 0.1;   // max outlet speed [m/s]
+  double reel_maxacc = 0.1;     // max outlet acceleration [m/s^2]
+  // Reel capacity (options reel_capacity, reel_stored_init; aux/extra reels scale both by their
+  // initial length over L0init). A reel holds outlet + stored = L0init + reel_stored_init of
+  // tether; reeling out stops when nothing is stored (empty), reeling in stops when the stored
+  // length reaches reel_capacity (full) or the outlet reaches the leader length, whichever first.
+  double reel_capacity = 25e3;    // tether length a full main reel holds [m]
+  double reel_stored_init = 5e3;  // tether length stored on each main reel at t = 0 [m]
+  double reel_min_leader = 1e3;   // extra: shortest main outlet (leader) a reel keeps out [m]
 
-  // --- constant solar wind and tether voltage (replaced by environment/electric later) ---
-  double nSW = 7.3e6;            // density at 1 au [1/m^3] (scaled as 1/r_AU^2)
-  double vSW = 400e3;            // speed [m/s]
-  double r_AU = 1.0;             // solar distance [au]
-  double SWangle = 0.0;          // wind direction turned about +z [deg]
-  double tether_voltage = 20e3;  // extra: main tether potential [V] (aux/extra tethers: 0 V)
+  // --- constant solar wind (the app replaces it with a WindProvider) ---
+  double nSW = 7.3e6;    // density at 1 au [1/m^3] (scaled as 1/r_AU^2)
+  double vSW = 400e3;    // speed [m/s]
+  double r_AU = 1.0;     // solar distance [au]
+  double SWangle = 0.0;  // wind direction turned about +z [deg]
 
-  // --- thermal hook ---
-  double thermal_T_ref = 293.15;  // extra: temperature at which the rest length is nominal [K]
+  // --- electrodynamics (docs/string_engine.md "Environment coupling", docs/electric_model.md) ---
+  // electric_model = true: every main tether's current-voltage profile is the 1-D BVP
+  // (tether_circuit) on its own grid, the spacecraft potential closes the charge balance with the
+  // electron gun (charge_balance), and the E-sail force uses each point's own potential.
+  // electric_model = false: every main tether sits at tether_voltage (mechanical studies).
+  bool electric_model = true;    // extra
+  double electric_dt = 10.0;     // extra: sim time between circuit solves [s] (> 0)
+  double tether_voltage = 20e3;  // extra: initial gun voltage (fixed potential if no model) [V]
+  double resistivity = 2.65e-8;  // wire resistivity [Ohm m] (aluminium at 20 C)
+  double max_resistance = 1e9;   // potentiometer range 0..max_resistance [Ohm]
+  double gun_maxcurrent = 0.05;  // [A]
+  double gun_maxvoltage = 4e4;   // [V]
+  double gun_perveance = 6e-7;   // I <= K V^(3/2) [A/V^1.5]
+  double gun_maxpower = 400.0;   // [W]
+  double gun_rel_energywidth = 0.02;  // beam dE/E
+  double gun_min_energywidth = 50.0;  // beam dE floor [eV]
+  // extra: initial gun current [A]; < 0: the largest allowed at tether_voltage.
+  double gun_initial_current = -1.0;
+
+  // --- thermal model (docs/thermal_model.md) ---
+  bool thermal_model = true;          // extra: per-point wire temperature drives the rest length
+  double thermal_dt = 5.0;            // extra: sim time between temperature updates [s] (> 0)
+  double thermal_alpha = 0.1;         // optical absorptivity
+  double thermal_epsilon = 0.03;      // infrared emissivity
+  double wire_heat_capacity = 897.0;  // specific heat [J/(kg K)] (aluminium)
+  double solar_constant = 1361.0;     // extra: irradiance at 1 au [W/m^2]
+  double thermal_T_ref = 293.15;      // extra: temperature at which the rest length is nominal [K]
+
+  // --- Coulomb repulsion between main tethers (coulomb_repulsion.hpp) ---
+  bool coulomb_repulsion = false;
+  double rwstar = 1e-3;                   // effective electric radius [m]
+  double coulomb_dt = 1.0;                // extra: sim time between force updates [s]
+  int coulomb_neighbours = 3;             // extra: tethers on each side that interact
+  double coulomb_shielding_radius = 0.0;  // extra: r0 [m]; <= 0: 2 lambda_De of the wind
+  double electron_temperature_eV = 12.0;  // extra: solar wind T_e for lambda_De [eV]
 
   // --- spacecraft rigid body (attitude computed without back-reaction) ---
   Vec3 sc_inertia = Vec3::Zero();  // extra: principal inertia [kg m^2]; zero: 2/5 m R^2 sphere

@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "physics/electric/esail_force.hpp"
 
@@ -39,14 +40,46 @@ Quat quat_from_rotation_vector(const Vec3& phi) {
 
 // ============================================================================ construction
 
-StringRig::StringRig(const StringRigParams& params, std::shared_ptr<const WindProvider> wind)
-    : params_(params), wind_(std::move(wind)) {
+StringRig::StringRig(const StringRigParams& params, std::shared_ptr<const WindProvider> wind,
+                     std::shared_ptr<const PlanetEnvironment> planet)
+    : params_(params), wind_(std::move(wind)), planet_(std::move(planet)) {
   validate_string_rig_params(params_);
   if (!wind_)
     wind_ = std::make_shared<ConstantWind>(params_.nSW, params_.vSW, params_.r_AU, params_.SWangle);
+  gravity_on_ = planet_ != nullptr && planet_->has_gravity_gradient();
   spin_rate_target_ = 2.0 * kPi / params_.spinperiod;
+  setup_environment_models();
   build_topology();
   initial_state();
+}
+
+// Parameters of the electric and thermal models from the rig options.
+void StringRig::setup_environment_models() {
+  const StringRigParams& p = params_;
+  electric_params_.wire_radius_m = p.rw;
+  electric_params_.resistivity_Ohm_m = p.resistivity;
+  gun_limits_.max_current_A = p.gun_maxcurrent;
+  gun_limits_.max_voltage_V = p.gun_maxvoltage;
+  gun_limits_.perveance_A_per_V1p5 = p.gun_perveance;
+  gun_limits_.max_power_W = p.gun_maxpower;
+  gun_limits_.rel_energy_width = p.gun_rel_energywidth;
+  gun_limits_.min_energy_width_eV = p.gun_min_energywidth;
+  validate_gun_limits(gun_limits_);
+  // One wire of the Hoytether per string kind (each wire is heated and cools on its own).
+  const double rw_rel[3] = {1.0, p.rwauxrel, p.rwextrarel};
+  const double rho_rel[3] = {1.0, p.rhowauxrel, p.rhowextrarel};
+  thermal_params_.resize(3);
+  for (int k = 0; k < 3; ++k) {
+    WireThermalParams& t = thermal_params_[size_t(k)];
+    t.absorptivity = p.thermal_alpha;
+    t.emissivity = p.thermal_epsilon;
+    t.wire_radius_m = p.rw * rw_rel[k];
+    t.density_kg_m3 = p.rhow * rho_rel[k];
+    t.specific_heat_J_kgK = p.wire_heat_capacity;
+    t.solar_constant_W_m2 = p.solar_constant;
+    t.r_AU = p.r_AU;
+    validate_wire_thermal_params(t);
+  }
 }
 
 void StringRig::build_topology() {
@@ -134,8 +167,12 @@ void StringRig::build_topology() {
     lim.min_speed_m_per_s = p.reel_minspeed * f;
     lim.max_speed_m_per_s = p.reel_maxspeed * f;
     lim.max_acc_m_per_s2 = p.reel_maxacc * f;
-    lim.capacity_m = p.reel_capacity_factor * si.initial_length_m;
-    lim.min_outlet_m = p.reel_min_outlet_rel * si.initial_length_m;
+    // Options reel_capacity / reel_stored_init (main reel; others scaled by f): the reel carries
+    // outlet + stored = initial length + stored_init; it is full when the stored length reaches
+    // the capacity or the outlet the leader length.
+    const double total = si.initial_length_m + p.reel_stored_init * f;
+    lim.capacity_m = total;
+    lim.min_outlet_m = std::max(total - p.reel_capacity * f, p.reel_min_leader * f);
     state_.reels.emplace_back(lim, si.initial_length_m);
     reel_point_.push_back(si.root_point);
     reel_string_.push_back(static_cast<int>(reel_string_.size()));
@@ -166,6 +203,29 @@ void StringRig::initial_state() {
   st.rest_factor.assign(n_nodes, 1.0);
   st.temperature_K.assign(n_nodes, p.thermal_T_ref);
   st.potential_V.assign(n_nodes, 0.0);
+  for (auto* v : {&st.coulomb_fx, &st.coulomb_fy, &st.coulomb_fz}) v->assign(n_nodes, 0.0);
+  st.resistance_Ohm.assign(size_t(p.Nw), 0.0);
+  st.tether_current_A.assign(size_t(p.Nw), 0.0);
+  st.potdrop_V.assign(size_t(p.Nw), 0.0);
+  circuit_in_.resize(size_t(p.Nw));
+  circuit_out_.resize(size_t(p.Nw));
+  circuit_voltage_.resize(size_t(p.Nw));
+  circuit_tether_.resize(size_t(p.Nw));
+  circuit_segment_m_.assign(n_nodes, 0.0);
+  scratch_pos_.assign(n_nodes, Vec3::Zero());
+  scratch_lit_.assign(n_nodes, 1.0);
+  scratch_pm_.assign(n_pts, 0.0);
+  coulomb_lines_.resize(size_t(p.Nw));
+  coulomb_subset_.resize(size_t(p.Nw));
+  coulomb_out_.assign(size_t(p.Np), Vec3::Zero());
+  // Initial gun command: tether_voltage with the given (or the largest allowed) current.
+  {
+    double I = p.gun_initial_current >= 0.0 ? p.gun_initial_current : p.gun_maxcurrent;
+    double V = p.tether_voltage;
+    clamp_gun_command(gun_limits_, &I, &V);
+    st.gun_current_A = I;
+    st.gun_voltage_V = V;
+  }
   st.length_m.resize(n_str);
   st.root_attached.assign(n_str, 1);
   st.point_r.assign(n_pts, Vec3::Zero());
@@ -227,11 +287,16 @@ void StringRig::initial_state() {
           si.lambda_kg_per_m * st.length_m[s] * node_weight(k, si.n_nodes) + node_extra_mass_[i];
     }
   }
+  // Temperatures at t = 0: every point at its equilibrium in the initial geometry (thermal
+  // model on), so the rest lengths start consistent; then the spin equilibrium uses them.
+  sync_slaved_nodes();
+  if (p.thermal_model) update_thermal(0.0, true);
   if (p.t_forced_spinup <= 0.0) initialise_steady_spin();
   sync_slaved_nodes();
   // Forces at t = 0 (the first kick uses them).
   set_wind(wind_->sample(0.0));
   omega_dot_now_ = spinup_omega_dot(0.0);
+  update_environment(0.0, 0.0);
   for (size_t s = 0; s < n_str; ++s) forces_string(static_cast<int>(s));
   points_forces();
   st.phase_tether = 0;
@@ -262,7 +327,7 @@ void StringRig::initialise_steady_spin() {
         m.push_back(is_tip ? pm_next_[size_t(tip_point)] : st.mass_kg[i]);
         node.push_back(is_tip ? SIZE_MAX : i);
         point.push_back(is_tip ? tip_point : -1);
-        rest.push_back(ds);
+        rest.push_back(ds * st.rest_factor[size_t(si.first_node + k - 1)]);
         ea.push_back(si.EA_N);
       }
     };
@@ -381,6 +446,193 @@ double StringRig::spinup_omega_dot(double t) const {
   // Omega(t) = Omega_f S(t/T), S(x) = x^3 (10 - 15 x + 6 x^2): C^2-smooth start and end.
   const double x = t / T;
   return spin_rate_target_ / T * 30.0 * x * x * (1.0 - x) * (1.0 - x);
+}
+
+// ============================================================================ environment
+
+// Centre of mass relative to the floating origin, from the free nodes (advanced by drift_dt at
+// their current velocity: the drift of the coming half step) and the points (already moved).
+Vec3 StringRig::centre_of_mass_relative(const double* point_masses, double drift_dt) const {
+  const StringRigState& st = state_;
+  double m = 0.0;
+  Vec3 c = Vec3::Zero();
+  for (size_t s = 0; s < strings_.size(); ++s) {
+    const StringInfo& si = strings_[s];
+    const int k0 = st.root_attached[s] ? 1 : 0;
+    for (int k = k0; k < si.n_nodes - 1; ++k) {
+      const size_t i = size_t(si.first_node + k);
+      const double mi = st.mass_kg[i];
+      m += mi;
+      c += mi * Vec3(st.x[i] + drift_dt * st.vx[i], st.y[i] + drift_dt * st.vy[i],
+                     st.z[i] + drift_dt * st.vz[i]);
+    }
+  }
+  for (size_t p = 0; p < st.point_r.size(); ++p) {
+    m += point_masses[p];
+    c += point_masses[p] * st.point_r[p];
+  }
+  return c / m;
+}
+
+// Called once per step (serially) before the forces at t_new are evaluated: the gravity-gradient
+// tensor every step, the temperatures, tether circuits and Coulomb forces at their cadences.
+void StringRig::update_environment(double t_new, double dt) {
+  StringRigState& st = state_;
+  const StringRigParams& p = params_;
+  if (gravity_on_ || (p.thermal_model && planet_)) {
+    compute_point_masses(st.length_m.data(), scratch_pm_.data());
+    gg_cm_ = centre_of_mass_relative(scratch_pm_.data(), dt);
+  }
+  if (gravity_on_) gg_tensor_ = planet_->gravity_gradient_per_s2(t_new);
+  if (p.thermal_model && t_new >= st.next_thermal_s) update_thermal(t_new, false);
+  if (p.electric_model && (st.electric_dirty || t_new >= st.next_electric_s))
+    solve_electrics(t_new);
+  if (p.coulomb_repulsion && t_new >= st.next_coulomb_s) update_coulomb(t_new);
+}
+
+// Thermal model (wire_thermal.hpp): exact update of every point's temperature over
+// [last_thermal_s, t_new] with the illumination of the interval's middle and the current wire
+// directions held constant; the rest lengths follow (recompute_rest_factors). initial: set every
+// point to its equilibrium instead.
+void StringRig::update_thermal(double t_new, bool initial) {
+  StringRigState& st = state_;
+  const double dt_th = t_new - st.last_thermal_s;
+  const double t_mid = initial ? t_new : 0.5 * (t_new + st.last_thermal_s);
+  const Vec3 sun_unit(-1.0, 0.0, 0.0);  // toward the Sun in the Sun-spacecraft frame
+  if (planet_ && initial) {
+    compute_point_masses(st.length_m.data(), scratch_pm_.data());
+    gg_cm_ = centre_of_mass_relative(scratch_pm_.data(), 0.0);
+  }
+  for (size_t s = 0; s < strings_.size(); ++s) {
+    const StringInfo& si = strings_[s];
+    const int n = si.n_nodes;
+    const size_t off = size_t(si.first_node);
+    Vec3* pos = scratch_pos_.data() + off;
+    double* lit = scratch_lit_.data() + off;
+    for (int k = 0; k < n; ++k) {
+      pos[k] = Vec3(st.x[off + size_t(k)], st.y[off + size_t(k)], st.z[off + size_t(k)]);
+      lit[k] = planet_ ? planet_->illuminated_fraction(t_mid, pos[k] - gg_cm_) : 1.0;
+    }
+    const WireThermalParams& tp = thermal_params_[size_t(static_cast<int>(si.kind))];
+    double* T = st.temperature_K.data() + off;
+    if (initial) {
+      for (int k = 0; k < n; ++k) {
+        const int a = k > 0 ? k - 1 : 0, b = k < n - 1 ? k + 1 : n - 1;
+        const Vec3 d = pos[b] - pos[a];
+        const double sine = d.norm() > 0.0 ? wire_sun_sine(d / d.norm(), sun_unit) : 1.0;
+        T[k] = wire_equilibrium_temperature_K(tp, sine, lit[k]);
+        // A wire in full shadow has no equilibrium above 0 K: start it at the reference.
+        if (!(T[k] > 0.0)) T[k] = params_.thermal_T_ref;
+      }
+    } else if (dt_th > 0.0) {
+      advance_tether_temperatures(tp, n, pos, sun_unit, lit, dt_th, T);
+    }
+    recompute_rest_factors(static_cast<int>(s));
+  }
+  st.last_thermal_s = t_new;
+  st.next_thermal_s = t_new + params_.thermal_dt;
+}
+
+// Electrodynamics: every attached main tether's BVP (tether_circuit.hpp) on its own grid with
+// uniform segments of its deployed length, closed by the charge balance with the electron gun
+// (charge_balance.hpp); the point potentials go straight into potential_V, which the E-sail
+// force reads point by point. Cut tethers float at the plasma potential (0 V, no current).
+void StringRig::solve_electrics(double t) {
+  StringRigState& st = state_;
+  const double density = wind_now_.density_m3;
+  int n = 0;
+  for (int w = 0; w < params_.Nw; ++w) {
+    const StringInfo& si = strings_[size_t(w)];
+    const size_t off = size_t(si.first_node);
+    if (!st.root_attached[size_t(w)]) {
+      for (int k = 0; k < si.n_nodes; ++k) st.potential_V[off + size_t(k)] = 0.0;
+      st.tether_current_A[size_t(w)] = 0.0;
+      st.potdrop_V[size_t(w)] = 0.0;
+      continue;
+    }
+    double* seg = circuit_segment_m_.data() + off;
+    const double ds = st.length_m[size_t(w)] / (si.n_nodes - 1);
+    for (int k = 0; k + 1 < si.n_nodes; ++k) seg[k] = ds;
+    TetherCircuitInput& in = circuit_in_[size_t(n)];
+    in.n_points = si.n_nodes;
+    in.segment_length_m = seg;
+    in.density_m3 = nullptr;
+    in.uniform_density_m3 = density;
+    in.potentiometer_Ohm = st.resistance_Ohm[size_t(w)];
+    in.order = TetherOrder::kRootFirst;  // node 0 is the root
+    circuit_voltage_[size_t(n)] = st.potential_V.data() + off;
+    circuit_tether_[size_t(n)] = w;
+    ++n;
+  }
+  const GunCommand gun{st.gun_current_A, st.gun_voltage_V};
+  const ChargeBalanceResult r =
+      solve_charge_balance(circuit_in_.data(), n, electric_params_, gun_limits_, gun,
+                           circuit_voltage_.data(), nullptr, circuit_out_.data());
+  st.sc_potential_V = r.spacecraft_potential_V;
+  st.gun_escaping_A = r.escaping_gun_current_A;
+  st.collected_A = r.collected_current_A;
+  for (int i = 0; i < n; ++i) {
+    const int w = circuit_tether_[size_t(i)];
+    st.tether_current_A[size_t(w)] = circuit_out_[size_t(i)].root_current_A;
+    st.potdrop_V[size_t(w)] = circuit_out_[size_t(i)].potentiometer_drop_V;
+  }
+  st.electric_dirty = 0;
+  st.next_electric_s = t + params_.electric_dt;
+}
+
+void StringRig::update_electrics() {
+  if (params_.electric_model) solve_electrics(state_.time_s);
+}
+
+// Coulomb repulsion (coulomb_repulsion.hpp) between the attached main tethers: each target
+// feels its coulomb_neighbours nearest tethers on each side in index order (the azimuthal order
+// of the rig; the screened field falls as 1/r^3 beyond r0, so farther tethers add little).
+void StringRig::update_coulomb(double t) {
+  StringRigState& st = state_;
+  const int Nw = params_.Nw;
+  const double density = wind_now_.density_m3;
+  CoulombRepulsionParams cp;
+  cp.effective_radius_m = params_.rwstar;
+  cp.electron_temperature_eV = params_.electron_temperature_eV;
+  cp.shielding_radius_m = params_.coulomb_shielding_radius;
+  for (auto* v : {&st.coulomb_fx, &st.coulomb_fy, &st.coulomb_fz})
+    std::fill(v->begin(), v->end(), 0.0);
+  st.next_coulomb_s = t + params_.coulomb_dt;
+  // Without plasma (and no fixed r0) the Debye length is undefined: no force.
+  if (!(density > 0.0) && !(cp.shielding_radius_m > 0.0)) return;
+  for (int w = 0; w < Nw; ++w) {
+    const StringInfo& si = strings_[size_t(w)];
+    const size_t off = size_t(si.first_node);
+    for (int k = 0; k < si.n_nodes; ++k)
+      scratch_pos_[off + size_t(k)] =
+          Vec3(st.x[off + size_t(k)], st.y[off + size_t(k)], st.z[off + size_t(k)]);
+    coulomb_lines_[size_t(w)] =
+        TetherPolyline{si.n_nodes, scratch_pos_.data() + off, st.potential_V.data() + off};
+  }
+  const int K = std::min(params_.coulomb_neighbours, (Nw - 1) / 2);
+  const bool all = 2 * params_.coulomb_neighbours + 1 >= Nw;
+  for (int w = 0; w < Nw; ++w) {
+    if (!st.root_attached[size_t(w)]) continue;
+    int m = 0;
+    coulomb_subset_[size_t(m++)] = coulomb_lines_[size_t(w)];
+    if (all) {
+      for (int j = 0; j < Nw; ++j)
+        if (j != w && st.root_attached[size_t(j)])
+          coulomb_subset_[size_t(m++)] = coulomb_lines_[size_t(j)];
+    } else {
+      for (int d = 1; d <= K; ++d)
+        for (int j : {(w + d) % Nw, (w - d + Nw) % Nw})
+          if (st.root_attached[size_t(j)]) coulomb_subset_[size_t(m++)] = coulomb_lines_[size_t(j)];
+    }
+    if (m < 2) continue;
+    ::ves::coulomb_force_per_length(0, coulomb_subset_.data(), m, cp, density, coulomb_out_.data());
+    const size_t off = size_t(strings_[size_t(w)].first_node);
+    for (int k = 0; k < strings_[size_t(w)].n_nodes; ++k) {
+      st.coulomb_fx[off + size_t(k)] = coulomb_out_[size_t(k)].x();
+      st.coulomb_fy[off + size_t(k)] = coulomb_out_[size_t(k)].y();
+      st.coulomb_fz[off + size_t(k)] = coulomb_out_[size_t(k)].z();
+    }
+  }
 }
 
 // ============================================================================ the step
@@ -602,6 +854,32 @@ void StringRig::forces_string(int s) {
     thrust.z() += st.additional_force_N_per_m * st.length_m[size_t(s)];
   }
   Vec3 external = thrust;
+  // Coulomb repulsion (held per node between updates): force per length times the node's share
+  // of the deployed length; internal to the rig in reality, booked as external here because the
+  // approximate model does not balance exactly.
+  if (params_.coulomb_repulsion && si.kind == StringKind::kMain) {
+    const double* cx = st.coulomb_fx.data() + off;
+    const double* cy = st.coulomb_fy.data() + off;
+    const double* cz = st.coulomb_fz.data() + off;
+    const double l = st.length_m[size_t(s)];
+    for (int k = 0; k < n; ++k) {
+      const double w = l * node_weight(k, n);
+      fx[k] += w * cx[k], fy[k] += w * cy[k], fz[k] += w * cz[k];
+      external += w * Vec3(cx[k], cy[k], cz[k]);
+    }
+  }
+  // Gravity gradient: m G (r - r_cm) on every free node (the end points get theirs in
+  // points_forces), G and r_cm at the force time (update_environment).
+  if (gravity_on_) {
+    const double* m = st.mass_kg.data() + off;
+    const int k0 = st.root_attached[size_t(s)] ? 1 : 0;
+    const Mat3& G = gg_tensor_;
+    for (int k = k0; k < n - 1; ++k) {
+      const Vec3 f = m[k] * (G * (Vec3(x[k], y[k], z[k]) - gg_cm_));
+      fx[k] += f.x(), fy[k] += f.y(), fz[k] += f.z();
+      external += f;
+    }
+  }
   // Forced spin-up: angular acceleration Omega_dot about +x through the spacecraft, applied to
   // every free node as the force m Omega_dot (x_hat cross (r - r_sc)).
   if (omega_dot_now_ != 0.0) {
@@ -657,6 +935,13 @@ void StringRig::points_forces() {
     for (size_t p = 1; p < n_pts; ++p) {
       const Vec3 r = st.point_r[p] - st.point_r[0];
       const Vec3 F = pm_half_[p] * omega_dot_now_ * Vec3(0.0, -r.z(), r.y());
+      st.point_f[p] += F;
+      external += F;
+    }
+  }
+  if (gravity_on_) {
+    for (size_t p = 0; p < n_pts; ++p) {
+      const Vec3 F = scratch_pm_[p] * (gg_tensor_ * (st.point_r[p] - gg_cm_));
       st.point_f[p] += F;
       external += F;
     }
@@ -749,6 +1034,7 @@ void StringRig::run_steps(long n_steps, double dt) {
     for (size_t p = 0; p < state_.point_r.size(); ++p) state_.point_r[p] += dt * state_.point_v[p];
     set_wind(wind_->sample(state_.time_s + dt));
     omega_dot_now_ = spinup_omega_dot(state_.time_s + dt);
+    update_environment(state_.time_s + dt, dt);
     thrust_prev_ = state_.thrust_N;
     external_prev_ = state_.external_N;
   };
@@ -1007,6 +1293,7 @@ int StringRig::cut_tether(int w) {
   const size_t i = size_t(si.first_node);
   state_.mass_kg[i] = si.lambda_kg_per_m * state_.length_m[size_t(w)] * node_weight(0, si.n_nodes);
   state_.reels[size_t(si.reel)].detach();
+  state_.electric_dirty = 1;  // the cut tether leaves the circuit
   // The spacecraft no longer feels this root: take its share out of the stored force (the free
   // root node keeps it), so the next half kick does not count it twice.
   state_.point_f[size_t(si.root_point)] -= Vec3(state_.fx[i], state_.fy[i], state_.fz[i]);
@@ -1032,6 +1319,59 @@ int StringRig::set_string_potential(int s, const double* V, int n) {
     if (!std::isfinite(V[k])) return kReelRejectedBadValue;
   for (int k = 0; k < n; ++k) state_.potential_V[size_t(si.first_node + k)] = V[k];
   return kReelOk;
+}
+
+int StringRig::set_gun_CV(double& I_A, double& V_V) {
+  if (!std::isfinite(I_A) || !std::isfinite(V_V)) return kReelRejectedBadValue;
+  const int code = clamp_gun_command(gun_limits_, &I_A, &V_V);
+  state_.gun_current_A = I_A;
+  state_.gun_voltage_V = V_V;
+  state_.electric_dirty = 1;
+  return code;
+}
+
+int StringRig::set_resistance(int w, double& R_Ohm) {
+  if (w < 0 || w >= params_.Nw) return kReelRejectedBadIndex;
+  if (std::isnan(R_Ohm)) return kReelRejectedBadValue;
+  const int code = clamp_resistance(params_.max_resistance, &R_Ohm);
+  state_.resistance_Ohm[size_t(w)] = R_Ohm;
+  state_.electric_dirty = 1;
+  return code;
+}
+
+double StringRig::get_potdrop(int w) const {
+  return (w < 0 || w >= params_.Nw) ? kNaN : state_.potdrop_V[size_t(w)];
+}
+double StringRig::get_tether_current(int w) const {
+  return (w < 0 || w >= params_.Nw) ? kNaN : state_.tether_current_A[size_t(w)];
+}
+double StringRig::get_resistance(int w) const {
+  return (w < 0 || w >= params_.Nw) ? kNaN : state_.resistance_Ohm[size_t(w)];
+}
+
+TemperatureStats StringRig::string_temperature_stats(int s) const {
+  if (s < 0 || s >= string_count())
+    throw std::out_of_range("StringRig::string_temperature_stats: no string " + std::to_string(s));
+  const StringInfo& si = strings_[size_t(s)];
+  TemperatureStats t;
+  t.min_K = std::numeric_limits<double>::infinity();
+  t.max_K = -t.min_K;
+  for (int k = 0; k < si.n_nodes; ++k) {
+    const double T = state_.temperature_K[size_t(si.first_node + k)];
+    t.mean_K += T;
+    t.min_K = std::min(t.min_K, T);
+    t.max_K = std::max(t.max_K, T);
+  }
+  t.mean_K /= si.n_nodes;
+  return t;
+}
+
+Vec3 StringRig::coulomb_force_per_length(int s, int k) const {
+  const StringInfo& si = strings_.at(size_t(s));
+  if (k < 0 || k >= si.n_nodes)
+    throw std::out_of_range("StringRig::coulomb_force_per_length: bad node index");
+  const size_t i = size_t(si.first_node + k);
+  return Vec3(state_.coulomb_fx[i], state_.coulomb_fy[i], state_.coulomb_fz[i]);
 }
 
 // ============================================================================ diagnostics
@@ -1166,6 +1506,18 @@ RigObservables StringRig::observables() const {
   o.sc_attitude = st.sc_attitude;
   const Mat3 R = st.sc_attitude.toRotationMatrix();
   o.sc_omega_rad_per_s = R * (R.transpose() * st.sc_angmom_Nms).cwiseQuotient(sc_inertia_);
+  o.sc_potential_V = st.sc_potential_V;
+  o.gun_current_A = st.gun_current_A;
+  o.gun_voltage_V = st.gun_voltage_V;
+  o.plasma_density_m3 = wind_now_.density_m3;
+  o.potdrop_V = st.potdrop_V;
+  o.tether_current_A = st.tether_current_A;
+  for (int w = 0; w < params_.Nw; ++w) {
+    const TemperatureStats t = string_temperature_stats(w);
+    o.temperature_mean_K.push_back(t.mean_K);
+    o.temperature_min_K.push_back(t.min_K);
+    o.temperature_max_K.push_back(t.max_K);
+  }
   return o;
 }
 
@@ -1178,13 +1530,18 @@ void StringRig::restore_state(const StringRigState& s) {
       s.tension_N.size() != c.tension_N.size() || s.rest_factor.size() != c.rest_factor.size() ||
       s.temperature_K.size() != c.temperature_K.size() ||
       s.potential_V.size() != c.potential_V.size() ||
-      s.root_attached.size() != c.root_attached.size())
+      s.root_attached.size() != c.root_attached.size() ||
+      s.resistance_Ohm.size() != c.resistance_Ohm.size() ||
+      s.tether_current_A.size() != c.tether_current_A.size() ||
+      s.potdrop_V.size() != c.potdrop_V.size() || s.coulomb_fx.size() != c.coulomb_fx.size() ||
+      s.coulomb_fy.size() != c.coulomb_fy.size() || s.coulomb_fz.size() != c.coulomb_fz.size())
     throw std::invalid_argument(
         "StringRig::restore_state: the state's array sizes do not match this rig's topology "
         "(different Nw, Np, Npaux, auxtethers or extratethers)");
   // Every scratch array is recomputed before it is read in the next step, so the state alone
   // determines the continuation.
   state_ = s;
+  set_wind(wind_->sample(state_.time_s));  // for get_plasma_density before the next step
 }
 
 }  // namespace ves

@@ -24,9 +24,15 @@
 #include <vector>
 
 #include "physics/common/vec3.hpp"
+#include "physics/electric/charge_balance.hpp"
+#include "physics/electric/coulomb_repulsion.hpp"
+#include "physics/electric/electron_gun.hpp"
+#include "physics/electric/tether_circuit.hpp"
+#include "physics/string/planet_environment.hpp"
 #include "physics/string/reel.hpp"
 #include "physics/string/string_params.hpp"
 #include "physics/string/wind_provider.hpp"
+#include "physics/thermal/wire_thermal.hpp"
 
 namespace ves {
 
@@ -86,6 +92,28 @@ struct StringRigState {
   Quat sc_attitude = Quat::Identity();  // body -> Sun-spacecraft frame
   Vec3 sc_angmom_Nms = Vec3::Zero();    // angular momentum about its centre, world frame
   Vec3 sc_torque_Nm = Vec3::Zero();     // torque of the tethers at the current time
+  // Electrodynamics: commands and the last circuit solution (docs/string_engine.md).
+  double gun_current_A = 0.0;            // applied (clamped) electron gun current [A]
+  double gun_voltage_V = 0.0;            // applied (clamped) electron gun voltage [V]
+  std::vector<double> resistance_Ohm;    // per main tether: potentiometer setting [Ohm]
+  double sc_potential_V = 0.0;           // spacecraft potential from the charge balance [V]
+  double gun_escaping_A = 0.0;           // part of the beam that escapes [A]
+  double collected_A = 0.0;              // total tether current [A]
+  std::vector<double> tether_current_A;  // per main tether: root current [A]
+  std::vector<double> potdrop_V;         // per main tether: potentiometer drop I R [V]
+  double next_electric_s = 0.0;          // time of the next scheduled circuit solve [s]
+  char electric_dirty = 1;               // a command changed: solve at the next step
+  // Thermal model.
+  double last_thermal_s = 0.0;  // time the temperatures refer to [s]
+  double next_thermal_s = 0.0;  // time of the next scheduled update [s]
+  // Coulomb repulsion: force per length per node, held between updates [N/m].
+  std::vector<double> coulomb_fx, coulomb_fy, coulomb_fz;
+  double next_coulomb_s = 0.0;
+};
+
+// Mean, minimum and maximum of a string's point temperatures.
+struct TemperatureStats {
+  double mean_K = 0.0, min_K = 0.0, max_K = 0.0;
 };
 
 // What the outputs need at one instant (computed on demand; allocates).
@@ -101,14 +129,22 @@ struct RigObservables {
   std::vector<int> reel_mode, reel_status;
   Quat sc_attitude = Quat::Identity();
   Vec3 sc_omega_rad_per_s = Vec3::Zero();  // world frame
+  // Electrodynamics and temperatures (per main tether where a vector).
+  double sc_potential_V = 0.0;                      // get_scpot
+  double gun_current_A = 0.0, gun_voltage_V = 0.0;  // applied gun command
+  double plasma_density_m3 = 0.0;                   // wind density now
+  std::vector<double> potdrop_V, tether_current_A;
+  std::vector<double> temperature_mean_K, temperature_min_K, temperature_max_K;
 };
 
 class StringRig {
  public:
   // Validates params (std::invalid_argument naming the option). wind: nullptr = ConstantWind
-  // from nSW, vSW, r_AU, SWangle.
+  // from nSW, vSW, r_AU, SWangle. planet: nullptr = deep space (no gravity gradient, no
+  // shadow); environment/string_rig_environment.hpp makes one from the Table 1 options.
   explicit StringRig(const StringRigParams& params,
-                     std::shared_ptr<const WindProvider> wind = nullptr);
+                     std::shared_ptr<const WindProvider> wind = nullptr,
+                     std::shared_ptr<const PlanetEnvironment> planet = nullptr);
 
   // ---- time stepping ----
   double stable_dt() const;  // CFL time step at the current lengths [s]
@@ -146,6 +182,32 @@ class StringRig {
   int set_thrust_vector(int w, const Vec3& F_N);
   int set_additional_force(double dFds_N_per_m);
   int cut_tether(int w);  // sever main tether w at its root
+
+  // ---- electrodynamics (Table 2). Commands take effect at the next step (or update_electrics).
+  // set_gun_CV: clamps (I, V) to the gun limits (electron_gun.hpp), stores and returns the
+  // values applied in I and V; 0 if unchanged, 1 if clamped, kReelRejectedBadValue for NaN/inf.
+  int set_gun_CV(double& I_A, double& V_V);
+  // set_resistance: clamps R into [0, max_resistance]; 0 ok, 1 too large, 2 too small,
+  // kReelRejectedBadIndex / kReelRejectedBadValue (nothing changed).
+  int set_resistance(int w, double& R_Ohm);
+  double get_potdrop(int w) const;         // I_root R_pot of main tether w [V] (NaN: bad w)
+  double get_tether_current(int w) const;  // root current of main tether w [A]
+  double get_resistance(int w) const;      // potentiometer setting [Ohm]
+  double get_scpot() const { return state_.sc_potential_V; }       // spacecraft potential [V]
+  double get_gun_current() const { return state_.gun_current_A; }  // applied [A]
+  double get_gun_voltage() const { return state_.gun_voltage_V; }  // applied [V]
+  double get_gun_escaping_current() const { return state_.gun_escaping_A; }  // [A]
+  double get_collected_current() const { return state_.collected_A; }        // [A]
+  double get_plasma_density() const { return wind_now_.density_m3; }         // [1/m^3]
+  // Solves the circuits now (otherwise done at the electric_dt cadence and after commands).
+  void update_electrics();
+
+  // ---- thermal and other environment observables ----
+  TemperatureStats string_temperature_stats(int s) const;  // throws std::out_of_range
+  TemperatureStats get_tether_temperature(int w) const { return string_temperature_stats(w); }
+  // Coulomb force per length held at node k of string s [N/m] (zero unless coulomb_repulsion).
+  Vec3 coulomb_force_per_length(int s, int k) const;
+  bool gravity_gradient_on() const { return gravity_on_; }
 
   // ---- hooks for the thermal and electric models ----
   int set_string_temperature(int string_index, const double* T_K, int n);
@@ -198,9 +260,17 @@ class StringRig {
   int reel_index(StringKind kind, int w) const;
   double spinup_omega_dot(double t) const;
   void set_wind(const WindSample& w);
+  void update_environment(double t_new, double dt);
+  void solve_electrics(double t);
+  void update_thermal(double t_new, bool initial);
+  void update_coulomb(double t);
+  Vec3 centre_of_mass_relative(const double* point_masses, double drift_dt) const;
+  void setup_environment_models();
 
   StringRigParams params_;
   std::shared_ptr<const WindProvider> wind_;
+  std::shared_ptr<const PlanetEnvironment> planet_;
+  bool gravity_on_ = false;
   std::vector<StringInfo> strings_;
   std::vector<int> aux_of_tether_, extra_of_tether_;  // string index or -1
   std::vector<int> reel_point_;                       // point holding each reel
@@ -236,6 +306,23 @@ class StringRig {
   Vec3 spin_axis_now_ = Vec3::UnitX();
   double omega_dot_now_ = 0.0;
   Vec3 thrust_prev_ = Vec3::Zero(), external_prev_ = Vec3::Zero();
+  // Environment models (fixed at construction) and their scratch.
+  TetherElectricParams electric_params_;
+  ElectronGunLimits gun_limits_;
+  std::vector<WireThermalParams> thermal_params_;  // per string kind (main, aux, extra)
+  std::vector<TetherCircuitInput> circuit_in_;
+  std::vector<TetherCircuitResult> circuit_out_;
+  std::vector<double*> circuit_voltage_;
+  std::vector<int> circuit_tether_;
+  std::vector<double> circuit_segment_m_;      // per node: uniform segment length of its string
+  std::vector<Vec3> scratch_pos_;              // per node: positions (thermal, Coulomb)
+  std::vector<double> scratch_lit_;            // per node: illuminated fraction
+  std::vector<double> scratch_pm_;             // per point: masses
+  std::vector<TetherPolyline> coulomb_lines_;  // per main tether
+  std::vector<TetherPolyline> coulomb_subset_;
+  std::vector<Vec3> coulomb_out_;
+  Mat3 gg_tensor_ = Mat3::Zero();  // gravity-gradient tensor at the force time [1/s^2]
+  Vec3 gg_cm_ = Vec3::Zero();      // centre of mass at the force time (floating origin) [m]
 };
 
 }  // namespace ves

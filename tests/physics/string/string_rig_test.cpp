@@ -110,7 +110,7 @@ TEST(StringRig, Table2ReadsAtTheStart) {
   EXPECT_NEAR(tip.dot(Vec3(0, std::cos(phi), std::sin(phi))), 1.0, 1e-12);
   EXPECT_NEAR(root.dot(tip), 1.0, 1e-12);
   EXPECT_EQ(rig.get_tether_outlet_length(0), 2000.0);
-  EXPECT_EQ(rig.get_tether_remaining_length(0), 1000.0);  // capacity factor 1.5
+  EXPECT_EQ(rig.get_tether_remaining_length(0), 1000.0);  // reel_stored_init
   EXPECT_EQ(rig.get_reel_mode(0), 1);
   EXPECT_EQ(rig.get_reel_command_timeremain(0), 0.0);
   EXPECT_GT(rig.get_tension(0), rig.get_tip_tension(0));
@@ -358,6 +358,8 @@ TEST(StringRig, SlowHeatingLengthensTheSpinningTetherByAlphaDeltaTL) {
   p.Np = 20;
   p.t_forced_spinup = 0.0;
   p.nSW = 0.0;
+  p.electric_model = false;  // mechanical reference: fixed potential,
+  p.thermal_model = false;   // no thermal expansion
   p.material_damping = 0.05;
   StringRig rig(p);
   const double r0 = rig.point_position(1).norm() - rig.point_position(0).norm();
@@ -398,7 +400,9 @@ TEST(StringRig, ForcedSpinUpReachesTheSpinPeriod) {
   p.Nw = 4;
   p.Np = 15;
   p.nSW = 0.0;
-  StringRig rig(p);  // 20 km tethers, 480 s spin-up to 2500 s period
+  p.electric_model = false;  // mechanical reference: fixed potential,
+  p.thermal_model = false;   // no thermal expansion
+  StringRig rig(p);          // 20 km tethers, 480 s spin-up to 2500 s period
   rig.advance_to(p.t_forced_spinup);
   rig.advance_to(p.t_forced_spinup + 2.0 * p.spinperiod + 100.0);
   const RigObservables o = rig.observables();

@@ -16,8 +16,14 @@ inline StringRigParams small_rig_params() {
   p.Np = 10;
   p.L0init = 2000.0;
   p.spinperiod = 600.0;
-  p.t_forced_spinup = 0.0;  // start in steady spin
-  p.nSW = 0.0;              // no E-sail force unless a test asks for it
+  p.t_forced_spinup = 0.0;      // start in steady spin
+  p.nSW = 0.0;                  // no E-sail force unless a test asks for it
+  p.reel_stored_init = 1000.0;  // 1 km stored, full (leader) at 100 m outlet
+  p.reel_capacity = 3000.0;
+  p.reel_min_leader = 100.0;
+  // Mechanical tests: fixed tether potential, no thermal expansion, unless a test asks.
+  p.electric_model = false;
+  p.thermal_model = false;
   return p;
 }
 
