@@ -302,6 +302,10 @@ void StringRig::initial_state() {
   st.phase_tether = 0;
   const Vec3 tip0 = st.point_r[1] - st.point_r[0];
   st.spin_phase_rad = std::atan2(tip0.z(), tip0.y());
+  st.revolution_mark_rad = st.spin_phase_rad;
+  // A rig that starts spun counts its first revolution from t = 0; one spun up from rest
+  // reports a period only after a whole revolution at speed.
+  st.last_revolution_s = params_.t_forced_spinup > 0.0 ? -1.0 : 0.0;
 }
 
 // Starts the rig spinning at 2 pi / spinperiod about +x in the discrete centrifugal equilibrium
@@ -964,21 +968,23 @@ void StringRig::update_spin_phase(double dt) {
   if (w0 != st.phase_tether) {  // tracked tether was cut: restart the measurement
     st.phase_tether = w0;
     st.spin_phase_rad = phi;
+    st.revolution_mark_rad = phi;
     st.last_revolution_s = -1.0;
     return;
   }
-  double dphi = phi - std::remainder(st.spin_phase_rad, 2.0 * kPi);
-  dphi = std::remainder(dphi, 2.0 * kPi);
+  const double dphi = std::remainder(phi - std::remainder(st.spin_phase_rad, 2.0 * kPi), 2.0 * kPi);
   const double old_phase = st.spin_phase_rad;
   const double new_phase = old_phase + dphi;
-  const double k_old = std::floor(old_phase / (2.0 * kPi));
-  const double k_new = std::floor(new_phase / (2.0 * kPi));
-  if (k_new != k_old && dphi != 0.0) {
-    // Crossing of a multiple of 2 pi, interpolated linearly within the step.
-    const double target = 2.0 * kPi * std::max(k_old, k_new);
-    const double t_cross = st.time_s - dt + dt * (target - old_phase) / dphi;
+  // A revolution is complete when the unwrapped phase has moved a whole turn (either sense)
+  // away from the last mark; jitter about a mark never counts, unlike a test on crossings of
+  // multiples of 2 pi.
+  const double advance = new_phase - st.revolution_mark_rad;
+  if (std::abs(advance) >= 2.0 * kPi && dphi != 0.0) {
+    const double target = st.revolution_mark_rad + std::copysign(2.0 * kPi, advance);
+    const double t_cross = st.time_s - dt + dt * (target - old_phase) / dphi;  // interpolated
     if (st.last_revolution_s >= 0.0) st.spin_period_s = t_cross - st.last_revolution_s;
     st.last_revolution_s = t_cross;
+    st.revolution_mark_rad = target;
   }
   st.spin_phase_rad = new_phase;
 }

@@ -85,7 +85,8 @@ struct StringRigState {
   Vec3 thrust_N = Vec3::Zero();           // current E-sail + thruster + additional force
   Vec3 external_N = Vec3::Zero();         // current total external force
   double spin_phase_rad = 0.0;            // unwrapped phase of the phase tether's tip about +x
-  double last_revolution_s = -1.0;        // time the phase last crossed a multiple of 2 pi
+  double revolution_mark_rad = 0.0;       // unwrapped phase at the last completed revolution
+  double last_revolution_s = -1.0;        // time of that revolution (-1: none yet) [s]
   double spin_period_s = 0.0;             // duration of the last completed revolution (0: none)
   int phase_tether = 0;
   // Spacecraft rigid body (no back-reaction on the tethers).

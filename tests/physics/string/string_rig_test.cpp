@@ -486,5 +486,47 @@ TEST(StringRig, MassOptionsEnterTheRigMass) {
               1e-12);
 }
 
+TEST(StringRig, SpinPeriodIsReportedOnlyForWholeRevolutions) {
+  // Regression: a tip phase that jittered about a multiple of 2 pi right after the start used
+  // to be counted as a revolution of one step (a 0.1 s "spin period").
+  StringRigParams p = test::small_rig_params();  // starts in steady spin, 600 s period
+  StringRig rig(p);
+  rig.advance_to(0.5 * p.spinperiod);
+  EXPECT_EQ(rig.observables().spin_period_s, 0.0) << "no revolution completed yet";
+  rig.advance_to(1.2 * p.spinperiod);
+  EXPECT_NEAR(rig.observables().spin_period_s / p.spinperiod, 1.0, 0.005);
+  rig.advance_to(2.3 * p.spinperiod);
+  EXPECT_NEAR(rig.observables().spin_period_s / p.spinperiod, 1.0, 0.005);
+
+  // Spun up from rest: nothing until one whole revolution at speed has been timed.
+  StringRigParams q = p;
+  q.t_forced_spinup = 200.0;
+  StringRig spun(q);
+  for (double t = 1.0; t < 0.9 * q.spinperiod; t += 1.0) {
+    spun.advance_to(t);
+    ASSERT_EQ(spun.observables().spin_period_s, 0.0) << "at t = " << t;
+  }
+}
+
+TEST(StringRig, PositiveScalarThrustSpinsTheRigUp) {
+  // Table 2 set_thrust_scalar: a positive thrust acts along the Remote Unit's direction of
+  // rotation, so it adds angular momentum in the sense of the spin (+x).
+  StringRigParams p = test::small_rig_params();
+  StringRig up(p), down(p), free_rig(p);
+  for (int w = 0; w < p.Nw; ++w) {
+    ASSERT_EQ(up.set_thrust_scalar(w, 1e-3), 0);
+    ASSERT_EQ(down.set_thrust_scalar(w, -1e-3), 0);
+  }
+  const double t_end = 60.0;
+  up.advance_to(t_end);
+  down.advance_to(t_end);
+  free_rig.advance_to(t_end);
+  const double L0 = free_rig.angular_momentum_cm().x();
+  ASSERT_GT(L0, 0.0) << "the rig spins about +x";
+  // Torque per tether about the CM ~ F * L (the tip at ~2 km): dL ~ Nw F L t.
+  const double expected = p.Nw * 1e-3 * p.L0init * t_end;
+  EXPECT_NEAR(up.angular_momentum_cm().x() - L0, expected, 0.05 * expected);
+  EXPECT_NEAR(L0 - down.angular_momentum_cm().x(), expected, 0.05 * expected);
+}
 }  // namespace
 }  // namespace ves
