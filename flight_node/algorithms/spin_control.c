@@ -14,6 +14,16 @@
  * i.e. the torque F_w L_w changes the tether's angular momentum m_eff L_w^2 omega_w with time
  * constant tau. Using each tether's own rate also damps in-plane (leading/trailing) swinging.
  *
+ * Target capture. The rig may start at rest and be spun up by the sim (t_forced_spinup), so the
+ * rate of the first ticks is not the rate to hold: the target is captured only once the mean
+ * rate (over the attached tethers) has settled -- two successive SC_SETTLE_BLOCK_S block means
+ * within SC_SETTLE_TOLERANCE -- as its mean over the following SC_CAPTURE_TIME_S, which
+ * averages out the tethers' in-plane swinging (periods of a few hundred s after the spin-up).
+ * Until then the thrusters are off. (Capturing the first measured rate,
+ * as an earlier version did, made the controller brake the spin-up: it held a ~7000 s period.)
+ * Tethers cut at the root (tether0_cut(), or a root direction the camera no longer sees) are
+ * left out of every estimate and get no commands.
+ *
  * Voltage damping. The solar wind pushes every tether along the wind, with a force roughly
  * proportional to the tether's voltage (Janhunen 2009: dF/dz ~ (V0 - V1)). Let s_w = u_w . n be
  * the tip's out-of-plane displacement and v_w = ds_w/dt - <ds/dt> its velocity relative to the
@@ -41,6 +51,9 @@
 #define SC_DAMP_GAIN 0.9               /* relative drop modulation [-], below 1 */
 #define SC_DAMP_REF_ANGLE 0.01         /* out-of-plane amplitude of full modulation [rad] */
 #define SC_INITIAL_RESISTANCE_OHM 1e7  /* before the tether current is known [Ohm] */
+#define SC_SETTLE_BLOCK_S 200.0        /* block of the settling test [s] */
+#define SC_SETTLE_TOLERANCE 0.03       /* relative change of successive block means [-] */
+#define SC_CAPTURE_TIME_S 1500.0       /* averaging time of the captured target rate [s] */
 
 static int sc_nw;
 static int sc_have_prev;
@@ -51,6 +64,11 @@ static double sc_gun_voltage_V; /* actually set [V] */
 static double sc_prev_tip[SC_MAX_TETHERS][3];
 static double sc_prev_offplane[SC_MAX_TETHERS];
 static double sc_resistance_Ohm[SC_MAX_TETHERS];
+static double sc_block_sum, sc_block_time;     /* integral of the mean rate [rad], time [s] */
+static double sc_prev_block_mean;              /* [rad/s], 0: none yet */
+static int sc_capturing;                       /* settled: averaging the target */
+static double sc_capture_sum, sc_capture_time; /* [rad], [s] */
+static int sc_root_seen[SC_MAX_TETHERS];       /* the camera has seen root w */
 
 static double sc_dot(const double a[3], const double b[3]) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -66,6 +84,42 @@ static double sc_clamp(double x, double lo, double hi) {
   return x < lo ? lo : (x > hi ? hi : x);
 }
 
+/* Tether w still attached at its root: not tether0_cut(), and the camera has not lost a root
+ * direction it saw before (a sensor suite without root directions counts as attached). */
+static int sc_attached(int w) {
+  double r[3];
+  int seen;
+  if (w == 0 && tether0_cut()) return 0;
+  seen = get_tether_root_direction(w, &r[0], &r[1], &r[2]) == VES_OK && sc_dot(r, r) > 0.25;
+  if (seen) sc_root_seen[w] = 1;
+  return seen || !sc_root_seen[w];
+}
+
+/* Target capture (see the header): feeds the mean rate of one tick of dt_s; returns 1 and sets
+ * *target once captured. Block means over SC_SETTLE_BLOCK_S; the rate has settled when two
+ * successive block means differ by at most SC_SETTLE_TOLERANCE; the target is then the mean
+ * over the next SC_CAPTURE_TIME_S (it averages the tethers' swinging out). */
+static int sc_capture_target(double mean_omega, double dt_s, double* target) {
+  sc_block_sum += mean_omega * dt_s;
+  sc_block_time += dt_s;
+  if (sc_capturing) {
+    sc_capture_sum += mean_omega * dt_s;
+    sc_capture_time += dt_s;
+    if (sc_capture_time < SC_CAPTURE_TIME_S) return 0;
+    *target = sc_capture_sum / sc_capture_time;
+    return *target > 0.0;
+  }
+  if (sc_block_time >= SC_SETTLE_BLOCK_S) {
+    const double block_mean = sc_block_sum / sc_block_time;
+    if (sc_prev_block_mean > 0.0 &&
+        fabs(block_mean - sc_prev_block_mean) <= SC_SETTLE_TOLERANCE * block_mean)
+      sc_capturing = 1;
+    sc_prev_block_mean = block_mean;
+    sc_block_sum = sc_block_time = 0.0;
+  }
+  return 0;
+}
+
 void flight_init(void) {
   double current_A = SC_GUN_CURRENT_A;
   int w;
@@ -78,9 +132,13 @@ void flight_init(void) {
   sc_have_prev = 0;
   sc_have_axis = 0;
   sc_omega_target = 0.0;
+  sc_block_sum = sc_block_time = sc_prev_block_mean = 0.0;
+  sc_capturing = 0;
+  sc_capture_sum = sc_capture_time = 0.0;
   set_gun_CV(&current_A, &sc_gun_voltage_V);
   for (w = 0; w < sc_nw; ++w) {
     sc_resistance_Ohm[w] = SC_INITIAL_RESISTANCE_OHM;
+    sc_root_seen[w] = 0;
     set_resistance(w, &sc_resistance_Ohm[w]);
   }
   write_message("spin_control: holding the spin rate, damping by tether voltages");
@@ -91,16 +149,22 @@ void flight_step(void) {
   double tip[SC_MAX_TETHERS][3];
   double omega[SC_MAX_TETHERS];  /* [rad/s] per tether */
   double offvel[SC_MAX_TETHERS]; /* [1/s] out-of-plane velocity of u . n */
+  int attached[SC_MAX_TETHERS];
   double mean_cross[3] = {0.0, 0.0, 0.0};
-  double mean_offvel = 0.0, wind_side, v_ref;
+  double mean_offvel = 0.0, mean_omega = 0.0, wind_side, v_ref;
   double n_sw, v_sw[3];
-  int w, valid = 1;
+  int w, n_attached = 0;
 
-  for (w = 0; w < sc_nw; ++w)
-    if (get_tether_tip_direction(w, &tip[w][0], &tip[w][1], &tip[w][2]) != VES_OK) valid = 0;
-  if (!valid || !(dt_s > 0.0)) return;
+  if (!(dt_s > 0.0)) return;
+  for (w = 0; w < sc_nw; ++w) {
+    attached[w] =
+        sc_attached(w) && get_tether_tip_direction(w, &tip[w][0], &tip[w][1], &tip[w][2]) == VES_OK;
+    n_attached += attached[w];
+  }
+  if (n_attached == 0) return;
   if (!sc_have_prev) {
     for (w = 0; w < sc_nw; ++w) {
+      if (!attached[w]) continue;
       sc_prev_tip[w][0] = tip[w][0];
       sc_prev_tip[w][1] = tip[w][1];
       sc_prev_tip[w][2] = tip[w][2];
@@ -114,6 +178,7 @@ void flight_step(void) {
     double norm;
     for (w = 0; w < sc_nw; ++w) {
       double c[3];
+      if (!attached[w]) continue;
       sc_cross(sc_prev_tip[w], tip[w], c);
       mean_cross[0] += c[0];
       mean_cross[1] += c[1];
@@ -128,45 +193,51 @@ void flight_step(void) {
     for (w = 0; w < sc_nw; ++w) sc_prev_offplane[w] = sc_dot(sc_prev_tip[w], sc_axis);
   }
 
-  /* Per-tether spin rate and out-of-plane velocity. */
+  /* Per-tether spin rate and out-of-plane velocity (attached tethers only). */
   for (w = 0; w < sc_nw; ++w) {
     double c[3], offplane;
+    omega[w] = offvel[w] = 0.0;
+    if (!attached[w]) continue;
     sc_cross(sc_prev_tip[w], tip[w], c);
     omega[w] = atan2(sc_dot(c, sc_axis), sc_dot(sc_prev_tip[w], tip[w])) / dt_s;
     offplane = sc_dot(tip[w], sc_axis);
     offvel[w] = (offplane - sc_prev_offplane[w]) / dt_s;
     sc_prev_offplane[w] = offplane;
     mean_offvel += offvel[w];
+    mean_omega += omega[w];
   }
-  mean_offvel /= sc_nw;
-  for (w = 0; w < sc_nw; ++w) offvel[w] -= mean_offvel;
+  mean_offvel /= n_attached;
+  mean_omega /= n_attached;
+  for (w = 0; w < sc_nw; ++w)
+    if (attached[w]) offvel[w] -= mean_offvel;
 
+  /* Target: a fixed period, or the rate once it has settled after the spin-up. */
   if (sc_omega_target == 0.0) {
-    double mean_omega = 0.0;
-    for (w = 0; w < sc_nw; ++w) mean_omega += omega[w];
-    mean_omega /= sc_nw;
-    sc_omega_target =
-        SC_TARGET_SPIN_PERIOD_S > 0.0 ? 6.283185307179586 / SC_TARGET_SPIN_PERIOD_S : mean_omega;
+    if (SC_TARGET_SPIN_PERIOD_S > 0.0)
+      sc_omega_target = 6.283185307179586 / SC_TARGET_SPIN_PERIOD_S;
+    else
+      sc_capture_target(mean_omega, dt_s, &sc_omega_target);
   }
 
-  /* 1. Spin-rate hold by the Remote Unit thrusters. */
-  for (w = 0; w < sc_nw; ++w) {
+  /* 1. Spin-rate hold by the Remote Unit thrusters (off until the target is known). */
+  for (w = 0; w < sc_nw && sc_omega_target != 0.0; ++w) {
     const double length_m = get_tether_outlet_length(w);
     double thrust_N;
-    if (!(length_m > 0.0)) continue;
+    if (!attached[w] || !(length_m > 0.0)) continue;
     thrust_N = -(SC_EFFECTIVE_TIP_MASS_KG / SC_SPIN_TIME_CONSTANT_S) * length_m *
                (omega[w] - sc_omega_target);
     set_thrust_scalar(w, sc_clamp(thrust_N, -SC_MAX_THRUST_N, SC_MAX_THRUST_N));
   }
 
   /* 2. Out-of-plane damping by the potentiometers. */
-  v_ref = fabs(sc_omega_target) * SC_DAMP_REF_ANGLE;
+  v_ref = fabs(sc_omega_target != 0.0 ? sc_omega_target : mean_omega) * SC_DAMP_REF_ANGLE;
   wind_side = 1.0;
   if (get_solar_wind(&n_sw, &v_sw[0], &v_sw[1], &v_sw[2]) == VES_OK)
     wind_side = sc_dot(v_sw, sc_axis) >= 0.0 ? 1.0 : -1.0;
   for (w = 0; w < sc_nw; ++w) {
     const double potdrop_V = get_potdrop(w);
     double x = 0.0, drop_V;
+    if (!attached[w]) continue;
     if (v_ref > 0.0) x = sc_clamp(wind_side * offvel[w] / v_ref, -1.0, 1.0);
     drop_V = SC_BASE_DROP_FRACTION * sc_gun_voltage_V * (1.0 + SC_DAMP_GAIN * x);
     /* Tether current from the last setting; unknown (no drop) -> keep the resistance. */
@@ -178,6 +249,7 @@ void flight_step(void) {
   }
 
   for (w = 0; w < sc_nw; ++w) {
+    if (!attached[w]) continue;
     sc_prev_tip[w][0] = tip[w][0];
     sc_prev_tip[w][1] = tip[w][1];
     sc_prev_tip[w][2] = tip[w][2];

@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -55,15 +56,19 @@ int run_string(const io::Options& opts) {
             << "sim_node: solar wind: " << sim.solar_wind().description() << "\n";
 
   // The flight algorithm: in-process for free runs, flight_node over DDS otherwise.
+  // Free runs publish Scene/Events/Status (and take viewer keys) only with publish_scene.
+  const bool free_pacing = o.pacing == "free";
+  const bool use_dds = !free_pacing || o.publish_scene == "true";
+  const bool publish_scene =
+      o.publish_scene == "true" || (o.publish_scene == "auto" && !free_pacing);
   std::optional<flight::FlightRunner> local_algorithm;
   std::unique_ptr<dds::SimBridge> bridge;
-  if (o.pacing == "free") {
-    if (o.algorithm != "none") {
-      local_algorithm.emplace(flight::find_algorithm(o.algorithm));
-      local_algorithm->set_limits(sim.limits());
-      std::cout << "sim_node: flight algorithm '" << o.algorithm << "' in-process\n";
-    }
-  } else {
+  if (free_pacing && o.algorithm != "none") {
+    local_algorithm.emplace(flight::find_algorithm(o.algorithm));
+    local_algorithm->set_limits(sim.limits());
+    std::cout << "sim_node: flight algorithm '" << o.algorithm << "' in-process\n";
+  }
+  if (use_dds) {
     dds::DdsConfig cfg;
     cfg.domain_id = o.domain_id;
     cfg.partition = o.partition;
@@ -73,12 +78,16 @@ int run_string(const io::Options& opts) {
     g_bridge_stop = &bridge->request_stop_flag();
     if (g_stop.load()) bridge->stop();
     bridge->publish_limits(sim.limits());
-    std::cout << "sim_node: waiting for flight_node on domain " << o.domain_id << ", partition '"
-              << o.partition << "' ..." << std::endl;
     StatusData st;
     st.node = "sim_node";
-    st.state = "waiting";
+    st.state = free_pacing ? "running" : "waiting";
     bridge->publish_status(st);
+    if (free_pacing)
+      std::cout << "sim_node: publishing Scene for viewers on domain " << o.domain_id
+                << ", partition '" << o.partition << "'" << std::endl;
+    else
+      std::cout << "sim_node: waiting for flight_node on domain " << o.domain_id << ", partition '"
+                << o.partition << "' ..." << std::endl;
   }
 
   const double dt_tick = o.dt_flightalgo;
@@ -91,6 +100,8 @@ int run_string(const io::Options& opts) {
   int exit_code = kExitOk;
   bool flight_was_lost = false;
   std::uint64_t ticks = 0, ticks_without_answer = 0;
+  std::vector<double> round_trip_s;  // lock-step: wall time waiting for Actuators{k}, k >= 1
+  double first_answer_s = -1;        // lock-step: wall time to the answer of tick 0
   ActuatorsData actuators;
 
   for (std::uint64_t k = 0;; ++k) {
@@ -98,6 +109,7 @@ int run_string(const io::Options& opts) {
     if (tmax >= 0 && t_k > tmax) break;
     if (g_stop.load()) {
       exit_code = kExitInterrupted;
+      sim.note_event("interrupted", "run stopped by a signal", "sim_node");
       break;
     }
     if (!sim.handle_due_events(t_k)) break;  // a `stop` event
@@ -120,17 +132,29 @@ int run_string(const io::Options& opts) {
     const SensorsData sensors = sim.sensors(k);
     if (local_algorithm) {
       sim.apply(local_algorithm->step(sensors));
-    } else if (bridge) {
+    } else if (bridge && !free_pacing) {
+      const auto publish_start = WallClock::now();
       bridge->publish_sensors(sensors);
       if (o.pacing == "lockstep") {
         // The first tick waits longer: the flight node may still be starting.
-        const auto timeout = dds::Millis(static_cast<long>(o.flight_timeout * 1000 *
-                                                           (k == 0 ? 6 : 1)));
+        const auto timeout =
+            dds::Millis(static_cast<long>(o.flight_timeout * 1000 * (k == 0 ? 6 : 1)));
         const auto wait_for = flight_was_lost ? dds::Millis(200) : timeout;
         const auto res = bridge->wait_actuators(k, wait_for, actuators, wait_for);
+        // Round trip of tick k (publish -> flight_node -> answer); tick 0 includes discovery.
         if (res == dds::SimBridge::WaitResult::kReceived) {
-          if (flight_was_lost)
+          const double rt = wall_seconds(publish_start);
+          if (k == 0)
+            first_answer_s = wall_seconds(wall0);
+          else
+            round_trip_s.push_back(rt);
+        }
+        if (res == dds::SimBridge::WaitResult::kReceived) {
+          if (flight_was_lost) {
             std::cout << "sim_node: flight node answered again at t = " << t_k << " s\n";
+            sim.note_event("flight_back",
+                           "a flight node answers again at tick " + std::to_string(k), "sim_node");
+          }
           flight_was_lost = false;
           sim.apply(actuators);
         } else if (res == dds::SimBridge::WaitResult::kStopped) {
@@ -139,14 +163,20 @@ int run_string(const io::Options& opts) {
         } else {
           ++ticks_without_answer;
           if (!flight_was_lost) {
+            sim.note_event("flight_lost",
+                           "no commands for tick " + std::to_string(k) + " within " +
+                               std::to_string(wait_for.count()) + " ms; policy " +
+                               o.flight_lost_policy,
+                           "sim_node");
             std::cerr << "sim_node: no commands from the flight node for tick " << k
                       << " (t = " << t_k << " s) within " << wait_for.count() << " ms"
                       << (res == dds::SimBridge::WaitResult::kFlightLost ? " (flight node lost)"
-                                                                        : "")
+                                                                         : "")
                       << "; policy: " << o.flight_lost_policy << "\n";
           }
           if (o.flight_lost_policy == "stop") {
             exit_code = kExitFlightLost;
+            for (const EventData& e : sim.take_events()) bridge->publish_event(e);
             break;
           }
           flight_was_lost = true;  // hold the last commands, keep offering ticks
@@ -169,7 +199,8 @@ int run_string(const io::Options& opts) {
     if (t_next > sim.time()) sim.advance_to(t_next);
     ++ticks;
 
-    if (bridge && scene_interval > 0 && wall_seconds(wall0) - last_scene_wall >= scene_interval) {
+    if (bridge && publish_scene && scene_interval > 0 &&
+        wall_seconds(wall0) - last_scene_wall >= scene_interval) {
       bridge->publish_scene(sim.scene(k));
       StatusData st;
       st.node = "sim_node";
@@ -186,6 +217,7 @@ int run_string(const io::Options& opts) {
 
   sim.finish();
   progress.finish(sim.time());
+  const double wall = wall_seconds(wall0);  // the run itself, without the goodbye below
   if (bridge) {
     StatusData st;
     st.node = "sim_node";
@@ -196,7 +228,6 @@ int run_string(const io::Options& opts) {
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     g_bridge_stop = nullptr;
   }
-  const double wall = wall_seconds(wall0);
   sim.print_summary(std::cout);
   std::printf("  run            %llu ticks of %g s in %.2f s wall (%.0fx real time)\n",
               static_cast<unsigned long long>(ticks), dt_tick, wall,
@@ -204,12 +235,26 @@ int run_string(const io::Options& opts) {
   if (ticks_without_answer > 0)
     std::printf("  ticks without flight commands: %llu\n",
                 static_cast<unsigned long long>(ticks_without_answer));
+  if (!round_trip_s.empty()) {
+    std::vector<double> r = round_trip_s;
+    std::sort(r.begin(), r.end());
+    double total = 0;
+    for (double x : r) total += x;
+    std::printf(
+        "  lock-step      first answer after %.3f s; round trip per tick median %.3f ms, "
+        "p99 %.3f ms, total %.3f s over %zu ticks\n",
+        first_answer_s, 1e3 * r[r.size() / 2], 1e3 * r[std::min(r.size() - 1, r.size() * 99 / 100)],
+        total, r.size());
+  }
   if (!lateness.samples_s.empty()) {
     std::vector<double> s = lateness.samples_s;
     std::sort(s.begin(), s.end());
-    std::printf("  realtime pacing: lateness median %.3f ms, p99 %.3f ms, overruns %llu\n",
-                1e3 * s[s.size() / 2], 1e3 * s[std::min(s.size() - 1, s.size() * 99 / 100)],
-                static_cast<unsigned long long>(lateness.overruns));
+    // Drift: lateness of the last tick against the absolute schedule (no accumulation).
+    std::printf(
+        "  realtime pacing: lateness median %.3f ms, p99 %.3f ms, last tick (drift) "
+        "%.3f ms, overruns %llu\n",
+        1e3 * s[s.size() / 2], 1e3 * s[std::min(s.size() - 1, s.size() * 99 / 100)],
+        1e3 * lateness.samples_s.back(), static_cast<unsigned long long>(lateness.overruns));
   }
   return exit_code;
 }

@@ -27,7 +27,9 @@ class SolarWindProvider final : public WindProvider {
   std::shared_ptr<const SolarWind> wind_;
 };
 
-Vec3d to_array(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+Vec3d to_array(const Vec3& v) {
+  return {v.x(), v.y(), v.z()};
+}
 
 constexpr std::size_t kThrustHistoryMax = 2048;  // samples kept for the viewer's upper panel
 
@@ -71,9 +73,8 @@ StringRigParams string_rig_params(const io::SimOptions& o) {
   p.reel_minspeed = o.reel_minspeed;
   p.reel_maxspeed = o.reel_maxspeed;
   p.reel_maxacc = o.reel_maxacc;
-  // Reel capacity: the options give the length a full reel holds and the length stored at
-  // t = 0; the engine counts the whole tether (outlet + stored) relative to L0init.
-  p.reel_capacity_factor = (o.L0init + o.reel_stored_init) / o.L0init;
+  p.reel_capacity = o.reel_capacity;
+  p.reel_stored_init = o.reel_stored_init;
   p.nSW = o.nSW;
   p.vSW = o.vSW;
   p.r_AU = o.r_AU;
@@ -166,7 +167,8 @@ StringSimulation::StringSimulation(const io::SimOptions& options, bool write_out
         per("tip_z", "m", "Remote Unit position relative to the spacecraft z"),
         per("reel_outlet", "m", "deployed tether length"),
         per("reel_speed", "m/s", "reel outlet speed"),
-        per("reel_mode", "1", "reel mode of Table 2: 1 steady 2 moving 3 speed command 4 length command"),
+        per("reel_mode", "1",
+            "reel mode of Table 2: 1 steady 2 moving 3 speed command 4 length command"),
         per("potentiometer", "Ohm", "potentiometer resistance set"),
     };
     io::TimeSeriesOptions to;
@@ -178,8 +180,29 @@ StringSimulation::StringSimulation(const io::SimOptions& options, bool write_out
                      {"frame", "Sun-spacecraft: +x anti-sunward, +z ecliptic north"},
                      {"solar_wind", wind_->description()}};
     writer_ = std::make_unique<io::TimeSeriesWriter>(to, cols);
+
+    events_path_ = options.output + ".events.csv";
+    events_file_.reset(std::fopen(events_path_.c_str(), "w"));
+    if (!events_file_)
+      throw std::invalid_argument("StringSimulation: cannot write the events file '" +
+                                  events_path_ + "' (option output)");
+    std::fputs("time_s,kind,text,source\n", events_file_.get());
+    std::fflush(events_file_.get());
   }
 }
+
+namespace {
+// One CSV field: quoted when it holds a comma, a quote or a line break (RFC 4180).
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+}  // namespace
 
 double StringSimulation::noisy(double value, double rel) {
   if (options_.sensor_noise <= 0.0 || !std::isfinite(value)) return value;
@@ -188,8 +211,8 @@ double StringSimulation::noisy(double value, double rel) {
 
 Vec3d StringSimulation::noisy_direction(const Vec3& unit) {
   if (options_.sensor_noise <= 0.0) return to_array(unit);
-  Vec3 n = unit + options_.sensor_noise * Vec3(normal_(noise_rng_), normal_(noise_rng_),
-                                                normal_(noise_rng_));
+  Vec3 n = unit + options_.sensor_noise *
+                      Vec3(normal_(noise_rng_), normal_(noise_rng_), normal_(noise_rng_));
   return to_array(n.normalized());
 }
 
@@ -289,12 +312,26 @@ int StringSimulation::apply(const ActuatorsData& a) {
   return clamped;
 }
 
-void StringSimulation::record_event(const std::string& kind, const std::string& text) {
+void StringSimulation::record_event(const std::string& kind, const std::string& text,
+                                    const std::string& source) {
   EventData e;
   e.time_s = rig_->get_time();
   e.kind = kind;
-  e.text = text;
+  e.text = source.empty() ? text : text + " [" + source + "]";
   pending_events_.push_back(e);
+  if (events_file_) {
+    char time_text[32];
+    std::snprintf(time_text, sizeof time_text, "%.17g", e.time_s);
+    const std::string line = std::string(time_text) + "," + csv_field(kind) + "," +
+                             csv_field(text) + "," + csv_field(source) + "\n";
+    std::fputs(line.c_str(), events_file_.get());
+    std::fflush(events_file_.get());  // a killed run keeps every event so far
+  }
+}
+
+void StringSimulation::note_event(const std::string& kind, const std::string& text,
+                                  const std::string& source) {
+  record_event(kind, text, source);
 }
 
 std::vector<EventData> StringSimulation::take_events() {
@@ -307,11 +344,12 @@ void StringSimulation::handle_key(const std::string& key, const std::string& sou
   const io::UserRequestState before = requests_;
   const io::KeyBinding* b = io::apply_key(key, requests_);
   if (b == nullptr) {
-    record_event("key_ignored", "key '" + key + "' from " + source + " has no sim meaning");
+    record_event("key_ignored", "key '" + key + "' has no sim meaning", source);
     return;
   }
-  if (requests_.tether0_cut && !before.tether0_cut) rig_->cut_tether(0);
-  record_event("key", "key '" + key + "' from " + source + ": " + std::string(b->description));
+  record_event("key", "key '" + key + "': " + std::string(b->description), source);
+  if (requests_.tether0_cut && !before.tether0_cut && rig_->cut_tether(0) == 0)
+    record_event("tether_cut", "tether 0 cut at its root", source);
 }
 
 void StringSimulation::apply_command_event(const io::Event& e) {
@@ -323,15 +361,33 @@ void StringSimulation::apply_command_event(const io::Event& e) {
   c.arg1 = e.value[1];
   c.arg2 = e.value[2];
   switch (e.kind) {
-    case io::EventKind::kReelSpeed: c.kind = CommandKind::kReelSpeed; break;
-    case io::EventKind::kAuxReelSpeed: c.kind = CommandKind::kAuxReelSpeed; break;
-    case io::EventKind::kExtraReelSpeed: c.kind = CommandKind::kExtraReelSpeed; break;
-    case io::EventKind::kChangeLength: c.kind = CommandKind::kChangeTetherLength; break;
-    case io::EventKind::kChangeExtraLength: c.kind = CommandKind::kChangeExtratetherLength; break;
-    case io::EventKind::kResistance: c.kind = CommandKind::kResistance; break;
-    case io::EventKind::kThrustScalar: c.kind = CommandKind::kThrustScalar; break;
-    case io::EventKind::kThrustVector: c.kind = CommandKind::kThrustVector; break;
-    case io::EventKind::kAdditionalForce: c.kind = CommandKind::kAdditionalForce; break;
+    case io::EventKind::kReelSpeed:
+      c.kind = CommandKind::kReelSpeed;
+      break;
+    case io::EventKind::kAuxReelSpeed:
+      c.kind = CommandKind::kAuxReelSpeed;
+      break;
+    case io::EventKind::kExtraReelSpeed:
+      c.kind = CommandKind::kExtraReelSpeed;
+      break;
+    case io::EventKind::kChangeLength:
+      c.kind = CommandKind::kChangeTetherLength;
+      break;
+    case io::EventKind::kChangeExtraLength:
+      c.kind = CommandKind::kChangeExtratetherLength;
+      break;
+    case io::EventKind::kResistance:
+      c.kind = CommandKind::kResistance;
+      break;
+    case io::EventKind::kThrustScalar:
+      c.kind = CommandKind::kThrustScalar;
+      break;
+    case io::EventKind::kThrustVector:
+      c.kind = CommandKind::kThrustVector;
+      break;
+    case io::EventKind::kAdditionalForce:
+      c.kind = CommandKind::kAdditionalForce;
+      break;
     case io::EventKind::kMessage:
       c.kind = CommandKind::kWriteMessage;
       c.text = e.text;
@@ -340,27 +396,33 @@ void StringSimulation::apply_command_event(const io::Event& e) {
       a.gun_set = true;
       a.gun_current_A = e.value[0];
       a.gun_voltage_V = e.value[1];
-      apply(a);
-      return;
+      break;
     default:
       return;
   }
-  a.commands.push_back(c);
-  apply(a);
+  if (!a.gun_set) a.commands.push_back(c);
+  if (apply(a) > 0)
+    record_event("clamped", e.command_text() + ": clamped or rejected by the hardware limits",
+                 e.where());
 }
 
 bool StringSimulation::handle_due_events(double t_s) {
   bool go_on = true;
   for (const io::Event& e : events_.pop_due(t_s)) {
-    record_event("script", e.describe());
+    record_event("script", e.command_text(), e.where());
     switch (e.kind) {
       case io::EventKind::kKey:
         handle_key(e.text, e.where());
         break;
-      case io::EventKind::kCutTether:
-        rig_->cut_tether(e.tether);
+      case io::EventKind::kCutTether: {
+        const int code = rig_->cut_tether(e.tether);
         io::apply_request_event(e, requests_);
+        record_event(code == 0 ? "tether_cut" : "rejected",
+                     "tether " + std::to_string(e.tether) +
+                         (code == 0 ? " cut at its root" : " was already cut"),
+                     e.where());
         break;
+      }
       case io::EventKind::kStop:
         go_on = false;
         break;
@@ -411,8 +473,8 @@ void StringSimulation::write_record() {
     for (std::size_t i = 0; i < nw; ++i) buf[i] = ob.tip_position_m[i][axis];
     w.set(w.column(std::string("tip_") + "xyz"[axis]), buf);
   }
-  w.set(w.column("reel_outlet"), std::vector<double>(ob.reel_outlet_m.begin(),
-                                                     ob.reel_outlet_m.begin() + long(nw)));
+  w.set(w.column("reel_outlet"),
+        std::vector<double>(ob.reel_outlet_m.begin(), ob.reel_outlet_m.begin() + long(nw)));
   w.set(w.column("reel_speed"), std::vector<double>(ob.reel_speed_m_per_s.begin(),
                                                     ob.reel_speed_m_per_s.begin() + long(nw)));
   for (std::size_t i = 0; i < nw; ++i) buf[i] = ob.reel_mode[i];
@@ -459,15 +521,18 @@ SceneData StringSimulation::scene(std::uint64_t tick) const {
     line.reserve(static_cast<std::size_t>(info.n_nodes));
     for (int k = info.n_nodes - 1; k >= 0; --k)  // root (xi = 1, last node) to tip
       line.push_back(to_array(rig_->node_position(s, k) - origin));
-    if (info.kind == StringKind::kMain) sc.tethers.push_back(std::move(line));
-    else if (info.kind == StringKind::kAux) sc.auxtethers.push_back(std::move(line));
-    else sc.extratethers.push_back(std::move(line));
+    if (info.kind == StringKind::kMain)
+      sc.tethers.push_back(std::move(line));
+    else if (info.kind == StringKind::kAux)
+      sc.auxtethers.push_back(std::move(line));
+    else
+      sc.extratethers.push_back(std::move(line));
   }
   for (int w = 0; w < options_.Nw; ++w)
     sc.remote_units_m.push_back(to_array(rig_->point_position(1 + w) - origin));
   const SolarWindSample sw = wind_->sample(sc.time_s);
-  sc.wind_direction = to_array(sw.velocity_m_s.norm() > 0 ? sw.velocity_m_s.normalized()
-                                                          : Vec3::UnitX());
+  sc.wind_direction =
+      to_array(sw.velocity_m_s.norm() > 0 ? sw.velocity_m_s.normalized() : Vec3::UnitX());
   sc.delta_v_m_s = to_array(ob.delta_v_m_per_s);
   sc.gun_voltage_V = gun_voltage_V_;
   sc.potdrops_V.assign(static_cast<std::size_t>(options_.Nw), 0.0);
@@ -510,11 +575,10 @@ void StringSimulation::print_summary(std::ostream& out) const {
   std::ostringstream s;
   s << std::setprecision(5);
   s << "summary at t = " << ob.time_s << " s (" << ob.time_s / 3600.0 << " h)\n";
-  s << "  delta-v        " << ob.delta_v_m_per_s.norm() << " m/s  ("
-    << ob.delta_v_m_per_s.x() << ", " << ob.delta_v_m_per_s.y() << ", "
-    << ob.delta_v_m_per_s.z() << ")\n";
-  s << "  thrust         " << ob.thrust_N.norm() * 1e3 << " mN  (" << ob.thrust_N.x() * 1e3
-    << ", " << ob.thrust_N.y() * 1e3 << ", " << ob.thrust_N.z() * 1e3 << ")\n";
+  s << "  delta-v        " << ob.delta_v_m_per_s.norm() << " m/s  (" << ob.delta_v_m_per_s.x()
+    << ", " << ob.delta_v_m_per_s.y() << ", " << ob.delta_v_m_per_s.z() << ")\n";
+  s << "  thrust         " << ob.thrust_N.norm() * 1e3 << " mN  (" << ob.thrust_N.x() * 1e3 << ", "
+    << ob.thrust_N.y() * 1e3 << ", " << ob.thrust_N.z() * 1e3 << ")\n";
   s << "  spin period    " << ob.spin_period_s << " s (target " << options_.spinperiod << " s)\n";
   if (n > 0)
     s << "  root tension   mean " << tsum / n * 1e3 << " mN, min " << tmin * 1e3 << " mN, max "

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <deque>
 #include <memory>
 #include <ostream>
@@ -55,6 +56,11 @@ class StringSimulation {
   const io::UserRequestState& requests() const { return requests_; }
   // Events that happened since the last call (for the Events topic and the log).
   std::vector<EventData> take_events();
+  // Records an event of the pacing loop (flight node lost / back, interrupted, ...): it goes to
+  // the Events topic and to the events file like the simulation's own.
+  void note_event(const std::string& kind, const std::string& text, const std::string& source);
+  // OUTPUT.events.csv ("" without outputs): one line per event, flushed as it happens.
+  const std::string& events_path() const { return events_path_; }
 
   // Advances the rig to t_end [s], writing output records at every multiple of dt_output.
   void advance_to(double t_end_s);
@@ -70,7 +76,7 @@ class StringSimulation {
 
  private:
   void write_record();
-  void record_event(const std::string& kind, const std::string& text);
+  void record_event(const std::string& kind, const std::string& text, const std::string& source);
   void apply_command_event(const io::Event& e);
   double noisy(double value, double rel);
   Vec3d noisy_direction(const Vec3& unit);
@@ -82,6 +88,14 @@ class StringSimulation {
   io::EventScript events_;
   io::UserRequestState requests_;
   std::unique_ptr<io::TimeSeriesWriter> writer_;
+  // Events file: time, kind, text, source (written and flushed at each event).
+  struct FileCloser {
+    void operator()(std::FILE* f) const {
+      if (f != nullptr) std::fclose(f);
+    }
+  };
+  std::unique_ptr<std::FILE, FileCloser> events_file_;
+  std::string events_path_;
   double next_output_s_ = 0.0;
   double last_record_s_ = -1.0;
   // Gun and potentiometer settings (applied to the electric model).

@@ -337,6 +337,10 @@ std::vector<OptionSpec> build_registry() {
   r.push_back(make("scene_rate", &S::scene_rate, "10", "1/s",
                    "Scene samples per wall second published for viewers (0: none)", run,
                    ">= 0", non_negative()));
+  r.push_back(make("publish_scene", &S::publish_scene, "auto", "",
+                   "Publish Scene, Events and Status over DDS for viewers and take their key "
+                   "requests: auto (pacing=free: no; lockstep, realtime: yes), true or false",
+                   run, "auto, true or false", one_of({"auto", "true", "false"})));
   r.push_back(make("sensor_noise", &S::sensor_noise, "0", "1",
                    "Relative standard deviation of the seeded Gaussian noise on the virtual "
                    "sensors (directions get sensor_noise rad); 0: noise-free",

@@ -118,6 +118,7 @@ struct SimOptions {
   double flight_timeout{};      // [s] lock-step wait for the flight node per tick
   std::string flight_lost_policy;  // continue | stop
   double scene_rate{};          // [1/s] scene samples per wall second for viewers
+  std::string publish_scene;    // auto (free: no, else yes) | true | false
   double sensor_noise{};        // [1] relative noise on the virtual sensors
   std::string partition;        // DDS partition of the run
   std::string dds_profile;      // DDS participant profile

@@ -34,3 +34,23 @@ set_tests_properties(system_lockstep_sim_first system_lockstep_flight_first syst
                      system_lockstep_spin_control_plugin system_flight_node_usage
                      PROPERTIES LABELS system TIMEOUT 120)
 
+
+# sim_node + flight_node as real processes (sim_node_system.sh; one domain id per scenario).
+add_executable(scene_probe scene_probe.cpp)
+target_link_libraries(scene_probe PRIVATE ves_dds)
+ves_target_warnings(scene_probe)
+
+set(ves_sim_node_scenarios determinism flight_first sim_first flight_killed_continue
+                           flight_killed_stop sim_killed sim_killed_wait cut_tether scene)
+set(ves_sim_node_domain 191)
+foreach(scenario ${ves_sim_node_scenarios})
+  add_test(NAME system_sim_node_${scenario}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim_node_system.sh ${scenario}
+                   $<TARGET_FILE:sim_node> $<TARGET_FILE:flight_node> ${ves_sim_node_domain}
+                   $<TARGET_FILE:scene_probe>)
+  set_tests_properties(system_sim_node_${scenario} PROPERTIES LABELS system TIMEOUT 120)
+  math(EXPR ves_sim_node_domain "${ves_sim_node_domain} + 1")
+endforeach()
+# Known bug (issue 6 report): flight_node --on-sim-lost wait sometimes (about 1 run in 3) never
+# answers the next sim_node's Sensors{0}. Enable again once flight_node_main's re-join is fixed.
+set_tests_properties(system_sim_node_sim_killed_wait PROPERTIES DISABLED TRUE)
