@@ -3,7 +3,8 @@
 //   sim_node [--option=value ...]        the string engine (VESVISION-v2 rig), options of
 //                                        seed Table 1 and docs/options.md
 //   sim_node --model FILE.lua [...]      the bodies engine (VESVISION-v3) with a Lua model
-//                                        (docs/lua_api.md)
+//                                        (docs/lua_api.md), free or paced to the wall
+//                                        clock, Scene for viewers (lua_session.hpp)
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -12,7 +13,7 @@
 #include "environment/solar_wind.hpp"
 #include "io/event_script.hpp"
 #include "io/options.hpp"
-#include "model_runner.hpp"
+#include "lua_session.hpp"
 #include "run_string.hpp"
 
 namespace {
@@ -30,7 +31,7 @@ bool is_lua_model_run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   using namespace ves;
-  if (is_lua_model_run(argc, argv)) return lua::run_model_main(argc, argv);
+  if (is_lua_model_run(argc, argv)) return app::run_lua_main(argc, argv);
   try {
     const io::Options options = io::load_options(argc, argv);
     if (options.help_requested()) {

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "environment/solar_wind_epoch.hpp"
+#include "environment/string_rig_environment.hpp"
 #include "hardware_clamp.hpp"
 
 namespace ves::app {
@@ -80,6 +82,27 @@ StringRigParams string_rig_params(const io::SimOptions& o) {
   p.r_AU = o.r_AU;
   p.SWangle = o.SWangle;
   p.tether_voltage = o.tether_voltage;
+  p.reel_min_leader = o.reel_min_leader;
+  // Electrodynamics and the electron gun (issue 4).
+  p.electric_model = o.electric_model;
+  p.electric_dt = o.electric_dt;
+  p.resistivity = o.resistivity;
+  p.max_resistance = o.max_resistance;
+  p.gun_maxcurrent = o.gun_maxcurrent;
+  p.gun_maxvoltage = o.gun_maxvoltage;
+  p.gun_perveance = o.gun_perveance;
+  p.gun_maxpower = o.gun_maxpower;
+  p.gun_rel_energywidth = o.gun_rel_energywidth;
+  p.gun_min_energywidth = o.gun_min_energywidth;
+  // Thermal model and Coulomb repulsion.
+  p.thermal_model = o.thermal_model;
+  p.thermal_dt = o.thermal_dt;
+  p.thermal_alpha = o.thermal_alpha;
+  p.thermal_epsilon = o.thermal_epsilon;
+  p.wire_heat_capacity = o.wire_heat_capacity;
+  p.coulomb_repulsion = o.coulomb_repulsion;
+  p.rwstar = o.rwstar;
+  p.coulomb_dt = o.coulomb_dt;
   return p;
 }
 
@@ -118,10 +141,10 @@ StringSimulation::StringSimulation(const io::SimOptions& options, bool write_out
   sw.seed = static_cast<std::uint64_t>(options.seed) + 1;
   wind_ = make_solar_wind(sw);
 
-  rig_ = std::make_unique<StringRig>(string_rig_params(options),
-                                     std::make_shared<SolarWindProvider>(wind_));
-  resistance_Ohm_.assign(static_cast<std::size_t>(options.Nw), 0.0);
-  gun_voltage_V_ = options.tether_voltage;
+  // Deep space unless gravitygradient puts the rig on a circular orbit (gradient and shadow).
+  rig_ = std::make_unique<StringRig>(
+      string_rig_params(options), std::make_shared<SolarWindProvider>(wind_),
+      make_planet_environment(options.gravitygradient, options.gravitygradient_alt));
 
   // A missing default event file is fine; a named one must exist (io/event_script).
   events_ = io::load_event_script(options.eventfile, options.eventfile != "SDF.ves");
@@ -153,6 +176,8 @@ StringSimulation::StringSimulation(const io::SimOptions& options, bool write_out
         scalar("sw_filled", "1", "1 where the solar wind value is gap-filled or synthetic"),
         scalar("gun_current", "A", "electron gun current set"),
         scalar("gun_voltage", "V", "electron gun voltage set"),
+        scalar("sc_potential", "V", "spacecraft potential from the charge balance"),
+        scalar("plasma_density", "m-3", "plasma density used by the electric model"),
         scalar("sc_q_s", "1", "spacecraft attitude quaternion  scalar part from body to frame"),
         scalar("sc_q_x", "1", "spacecraft attitude quaternion x"),
         scalar("sc_q_y", "1", "spacecraft attitude quaternion y"),
@@ -170,6 +195,11 @@ StringSimulation::StringSimulation(const io::SimOptions& options, bool write_out
         per("reel_mode", "1",
             "reel mode of Table 2: 1 steady 2 moving 3 speed command 4 length command"),
         per("potentiometer", "Ohm", "potentiometer resistance set"),
+        per("potdrop", "V", "potential drop over the potentiometer"),
+        per("tether_current", "A", "electron current collected by the tether at its root"),
+        per("temperature_mean", "K", "mean wire temperature of the tether"),
+        per("temperature_min", "K", "lowest wire temperature of the tether"),
+        per("temperature_max", "K", "highest wire temperature of the tether"),
     };
     io::TimeSeriesOptions to;
     to.base_path = options.output;
@@ -229,7 +259,7 @@ SensorsData StringSimulation::sensors(std::uint64_t tick) {
     if (rig_->get_tether_tip_direction(w, u) == 0) t.tip_direction = noisy_direction(u);
     if (rig_->get_tether_root_direction(w, u) == 0) t.root_direction = noisy_direction(u);
     t.root_tension_N = noisy(rig_->get_tension(w), options_.sensor_noise);
-    t.potdrop_V = 0.0;  // no current model yet: the potentiometer carries no current
+    t.potdrop_V = noisy(rig_->get_potdrop(w), options_.sensor_noise);
     t.reel_mode = rig_->get_reel_mode(w);
     t.outlet_length_m = rig_->get_tether_outlet_length(w);
     t.remaining_length_m = rig_->get_tether_remaining_length(w);
@@ -242,7 +272,7 @@ SensorsData StringSimulation::sensors(std::uint64_t tick) {
   const SolarWindSample sw = wind_->sample(s.time_s);
   // Electron detector: plasma density and the spacecraft potential (the gun sets it).
   s.plasma_density_m3 = noisy(sw.density_m3, options_.sensor_noise);
-  s.scpot_V = noisy(gun_voltage_V_, options_.sensor_noise);
+  s.scpot_V = noisy(rig_->get_scpot(), options_.sensor_noise);
   // Ion detector: density and velocity in the Sun-spacecraft frame.
   s.ion_density_m3 = noisy(sw.density_m3, options_.sensor_noise);
   s.ion_velocity_m_s = {noisy(sw.velocity_m_s.x(), options_.sensor_noise),
@@ -258,12 +288,9 @@ SensorsData StringSimulation::sensors(std::uint64_t tick) {
 int StringSimulation::apply(const ActuatorsData& a) {
   int clamped = 0;
   if (a.gun_set) {
-    const GunSetting g = clamp_gun(limits_, a.gun_current_A, a.gun_voltage_V);
-    if (g.code != kClampInvalid) {
-      gun_current_A_ = g.current_A;
-      gun_voltage_V_ = g.voltage_V;
-    }
-    clamped += g.code != kClampOk;
+    // The rig clamps to the gun limits with the same rules as the C API (Table 2 codes).
+    double current_A = a.gun_current_A, voltage_V = a.gun_voltage_V;
+    clamped += rig_->set_gun_CV(current_A, voltage_V) != 0;
   }
   for (const CommandRecord& c : a.commands) {
     int code = 0;
@@ -288,9 +315,8 @@ int StringSimulation::apply(const ActuatorsData& a) {
           code = -2;
           break;
         }
-        const ClampedValue r = clamp_resistance(limits_, c.arg0);
-        if (r.code != kClampInvalid) resistance_Ohm_[static_cast<std::size_t>(c.tether)] = r.value;
-        code = r.code;
+        double resistance_Ohm = c.arg0;
+        code = rig_->set_resistance(c.tether, resistance_Ohm);
         break;
       }
       case CommandKind::kThrustScalar:
@@ -456,8 +482,10 @@ void StringSimulation::write_record() {
   w.set(w.column("sw_vy"), sw.velocity_m_s.y());
   w.set(w.column("sw_vz"), sw.velocity_m_s.z());
   w.set(w.column("sw_filled"), sw.filled ? 1.0 : 0.0);
-  w.set(w.column("gun_current"), gun_current_A_);
-  w.set(w.column("gun_voltage"), gun_voltage_V_);
+  w.set(w.column("gun_current"), ob.gun_current_A);
+  w.set(w.column("gun_voltage"), ob.gun_voltage_V);
+  w.set(w.column("sc_potential"), ob.sc_potential_V);
+  w.set(w.column("plasma_density"), ob.plasma_density_m3);
   w.set(w.column("sc_q_s"), ob.sc_attitude.w());
   w.set(w.column("sc_q_x"), ob.sc_attitude.x());
   w.set(w.column("sc_q_y"), ob.sc_attitude.y());
@@ -479,7 +507,13 @@ void StringSimulation::write_record() {
                                                     ob.reel_speed_m_per_s.begin() + long(nw)));
   for (std::size_t i = 0; i < nw; ++i) buf[i] = ob.reel_mode[i];
   w.set(w.column("reel_mode"), buf);
-  w.set(w.column("potentiometer"), resistance_Ohm_);
+  for (std::size_t i = 0; i < nw; ++i) buf[i] = rig_->get_resistance(static_cast<int>(i));
+  w.set(w.column("potentiometer"), buf);
+  w.set(w.column("potdrop"), ob.potdrop_V);
+  w.set(w.column("tether_current"), ob.tether_current_A);
+  w.set(w.column("temperature_mean"), ob.temperature_mean_K);
+  w.set(w.column("temperature_min"), ob.temperature_min_K);
+  w.set(w.column("temperature_max"), ob.temperature_max_K);
   w.write_record(t);
   last_record_s_ = t;
   ++records_;
@@ -487,7 +521,7 @@ void StringSimulation::write_record() {
   ThrustSampleData ts;
   ts.time_s = t;
   ts.thrust_N = ob.thrust_N.norm();
-  ts.gun_voltage_V = gun_voltage_V_;
+  ts.gun_voltage_V = ob.gun_voltage_V;
   thrust_history_.push_back(ts);
   if (thrust_history_.size() > kThrustHistoryMax) thrust_history_.pop_front();
 }
@@ -534,9 +568,12 @@ SceneData StringSimulation::scene(std::uint64_t tick) const {
   sc.wind_direction =
       to_array(sw.velocity_m_s.norm() > 0 ? sw.velocity_m_s.normalized() : Vec3::UnitX());
   sc.delta_v_m_s = to_array(ob.delta_v_m_per_s);
-  sc.gun_voltage_V = gun_voltage_V_;
-  sc.potdrops_V.assign(static_cast<std::size_t>(options_.Nw), 0.0);
+  sc.gun_voltage_V = ob.gun_voltage_V;
+  sc.potdrops_V = ob.potdrop_V;
   sc.info = wind_->description();
+  sc.window_title = "Virtual Electric Sail";
+  sc.solar_wind_epoch_s =
+      60.0 * static_cast<double>(solar_wind_start_minute(options_.yyyymmdd, options_.hhmm));
   sc.message = message_;
   // Solar wind history: +-3 h around now at 1-min resolution (the viewer's bottom panel).
   const double span_s = 3 * 3600.0;

@@ -99,8 +99,6 @@ class StringSimulation {
   double next_output_s_ = 0.0;
   double last_record_s_ = -1.0;
   // Gun and potentiometer settings (applied to the electric model).
-  double gun_current_A_ = 0.0, gun_voltage_V_ = 0.0;
-  std::vector<double> resistance_Ohm_;
   std::string message_;
   std::vector<EventData> pending_events_;
   std::deque<ThrustSampleData> thrust_history_;

@@ -281,6 +281,29 @@ std::vector<OptionSpec> build_registry() {
                    "extra reels); reeling out stops when the reel is empty",
                    el, ">= 0 and <= reel_capacity", non_negative()));
 
+  // Added: coupling cadences and model switches of the string engine (docs/string_engine.md).
+  r.push_back(make("electric_model", &S::electric_model, "true", "",
+                   "Solve each tether's current-voltage profile (OML collection, ohmic drop, "
+                   "potentiometer, electron gun charge balance); false: every main tether at "
+                   "tether_voltage",
+                   el));
+  r.push_back(make("electric_dt", &S::electric_dt, "10", "s",
+                   "Simulated time between tether circuit solves (also solved at once after a "
+                   "gun or potentiometer command or a cut)",
+                   el, "> 0", positive()));
+  r.push_back(make("thermal_model", &S::thermal_model, "true", "",
+                   "Per-point wire temperature from sunlight, shadow and emission drives the rest "
+                   "length; false: all wires at the reference temperature",
+                   el));
+  r.push_back(make("thermal_dt", &S::thermal_dt, "5", "s",
+                   "Simulated time between wire temperature updates", el, "> 0", positive()));
+  r.push_back(make("coulomb_dt", &S::coulomb_dt, "1", "s",
+                   "Simulated time between Coulomb repulsion force updates (coulomb_repulsion)",
+                   el, "> 0", positive()));
+  r.push_back(make("reel_min_leader", &S::reel_min_leader, "1e3", "m",
+                   "Shortest main tether outlet a reel keeps out (the reel counts as full there)",
+                   el, ">= 0", non_negative()));
+
   // Added: solar wind data.
   r.push_back(make("omni_dir", &S::omni_dir, "", "",
                    "Folder of the OMNI omni_minYYYY.asc files for realsw=true (empty: "

@@ -107,6 +107,12 @@ struct SimOptions {
   double reel_stored_init{};    // [m] tether length on each main reel at t = 0
   double resistivity{};         // [Ohm m] electric resistivity of the wire material
   double wire_heat_capacity{};  // [J/(kg K)] specific heat capacity of the wire material
+  bool electric_model{};        // solve the tether circuits (else fixed tether_voltage)
+  double electric_dt{};         // [s] between circuit solves
+  bool thermal_model{};         // wire temperatures drive the rest length
+  double thermal_dt{};          // [s] between temperature updates
+  double coulomb_dt{};          // [s] between Coulomb force updates
+  double reel_min_leader{};     // [m] shortest outlet a main reel keeps out
   std::string omni_dir;         // folder of the OMNI yearly files ("" -> $VES_OMNI_DIR, ...)
   bool fill_missing_years{};    // continue past the data with synthetic wind
   double dt_output{};           // [s] interval of the time-series output
