@@ -348,6 +348,10 @@ bool ModelRunner::handle_key(const std::string& key) {
   return true;
 }
 
+int ModelRunner::pending_signal() {
+  return g_signal;
+}
+
 void ModelRunner::step() {
   engine().step();
 }
@@ -419,6 +423,15 @@ int ModelRunner::run(const RunOptions& o) {
         output->record(eng);
         const double k = std::floor((t + slack - output->next_time_s) / output->interval_s) + 1.0;
         output->next_time_s += k * output->interval_s;
+      }
+      if (tick_hook_) {
+        try {
+          tick_hook_(*this);
+        } catch (const ScriptError&) {
+          if (g_signal) return interrupted();  // the stop hook fired inside vesKeypressHandler
+          throw;
+        }
+        if (g_signal) return interrupted();
       }
       const double tmax = eng.params().tmax_s;
       if (stop_requested_ || (tmax >= 0.0 && t >= tmax - slack)) break;

@@ -5,6 +5,7 @@
 // docs/lua_api.md.
 #pragma once
 
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <optional>
@@ -88,6 +89,17 @@ class ModelRunner {
   void dump_state(const std::string& path) const;
   void restore_state(const std::string& path);
 
+  // A host's per-tick hook (sim_node's pacing and DDS wrapper, sim_node/app/lua_session.hpp):
+  // run() calls it at every tick, after the --key keys and the output record of that tick and
+  // before the end test and the step, so at t = start, start + dt, ..., and at tmax. It may
+  // sleep (pacing), call handle_key() and read engine()/context(). Its exceptions end the run
+  // like a script error (status kRunScriptError); request_stop() ends it cleanly. While it
+  // sleeps it should watch pending_signal() so SIGINT/SIGTERM end the run at once.
+  using TickHook = std::function<void(ModelRunner& runner)>;
+  void set_tick_hook(TickHook hook) { tick_hook_ = std::move(hook); }
+  // The SIGINT/SIGTERM number received during run(), 0 if none.
+  static int pending_signal();
+
   void request_stop() { stop_requested_ = true; }
   bool stop_requested() const { return stop_requested_; }
 
@@ -102,6 +114,7 @@ class ModelRunner {
   std::unique_ptr<ModelContext> context_;
   lua_State* L_ = nullptr;
   bool stop_requested_ = false;
+  TickHook tick_hook_;
   io::UserRequestState user_requests_;
 };
 

@@ -81,11 +81,12 @@ class LuaSession {
       if (late_s > runner_.engine().params().dt_s / o_.speed) ++overruns_;
     }
     maybe_publish_scene();
+    last_tick_wall_s_ = seconds_since(wall0_);
   }
 
   // After run(): the last Scene, Status "finished" and the pacing summary.
   void finish(int status) {
-    const double wall_s = started_ ? seconds_since(wall0_) : 0.0;
+    const double wall_s = last_tick_wall_s_;  // first to last tick (no load, dump, close)
     if (bridge_) {
       publish_scene_now();
       StatusData st;
@@ -97,12 +98,12 @@ class LuaSession {
       std::this_thread::sleep_for(std::chrono::milliseconds(200));
     }
     const double sim_s = runner_.engine().time() - t_start_s_;
-    std::printf("sim_node: Lua model run ended (status %d): %.6g s simulated in %.2f s wall (%.3gx)\n",
-                status, sim_s, wall_s, sim_s / std::max(wall_s, 1e-9));
+    std::printf(
+        "sim_node: Lua model run ended (status %d): %.6g s simulated in %.2f s wall (%.3gx)\n",
+        status, sim_s, wall_s, sim_s / std::max(wall_s, 1e-9));
     if (bridge_)
       std::printf("  Scene samples %llu, keys from viewers %llu (handled %llu)\n",
-                  static_cast<unsigned long long>(scenes_),
-                  static_cast<unsigned long long>(keys_),
+                  static_cast<unsigned long long>(scenes_), static_cast<unsigned long long>(keys_),
                   static_cast<unsigned long long>(keys_handled_));
     if (!lateness_s_.empty()) {
       std::vector<double> s = lateness_s_;
@@ -161,6 +162,7 @@ class LuaSession {
   double t_start_s_ = 0;
   double scene_interval_s_ = -1;
   double last_scene_wall_s_ = -1e9;
+  double last_tick_wall_s_ = 0;     // wall time of the last tick since the first [s]
   std::vector<double> lateness_s_;  // realtime: wall lateness of each tick against schedule [s]
   std::uint64_t overruns_ = 0;      // ticks that started more than one dt/speed late
   std::uint64_t scenes_ = 0, keys_ = 0, keys_handled_ = 0;
@@ -248,7 +250,8 @@ SceneData lua_model_scene(lua::ModelRunner& runner) {
   sc.window_title = ctx.window_title;
   sc.rcamera_m = eng.params().rcamera_m;
   if (ctx.solar_wind) {
-    const Vec3 v = ctx.solar_wind->sample(eng.params().solarwind_startepoch + eng.time()).velocity_m_s;
+    const Vec3 v =
+        ctx.solar_wind->sample(eng.params().solarwind_startepoch + eng.time()).velocity_m_s;
     if (v.norm() > 0) sc.wind_direction = to_array(v.normalized());
   }
   return sc;

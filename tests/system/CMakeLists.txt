@@ -54,3 +54,18 @@ endforeach()
 # Known bug (issue 6 report): flight_node --on-sim-lost wait sometimes (about 1 run in 3) never
 # answers the next sim_node's Sensors{0}. Enable again once flight_node_main's re-join is fixed.
 set_tests_properties(system_sim_node_sim_killed_wait PROPERTIES DISABLED TRUE)
+
+# Bodies-engine Lua models under sim_node's pacing with Scene and keys for viewers
+# (lua_session_system.sh, sim_node/app/lua_session.hpp); domain ids 200..203.
+add_executable(lua_scene_probe lua_scene_probe.cpp)
+target_link_libraries(lua_scene_probe PRIVATE ves_dds)
+ves_target_warnings(lua_scene_probe)
+set(ves_lua_session_domain 200)
+foreach(scenario scene_keys realtime free_scene lockstep)
+  add_test(NAME system_lua_session_${scenario}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lua_session_system.sh ${scenario}
+                   $<TARGET_FILE:sim_node> $<TARGET_FILE:lua_scene_probe>
+                   ${ves_lua_session_domain})
+  set_tests_properties(system_lua_session_${scenario} PROPERTIES LABELS system TIMEOUT 120)
+  math(EXPR ves_lua_session_domain "${ves_lua_session_domain} + 1")
+endforeach()
