@@ -343,7 +343,9 @@ void StringSimulation::record_event(const std::string& kind, const std::string& 
   EventData e;
   e.time_s = rig_->get_time();
   e.kind = kind;
-  e.text = source.empty() ? text : text + " [" + source + "]";
+  // Key answers carry exactly the key (viewers match it); other events name their source.
+  const bool key_answer = kind == "key_handled" || kind == "key_unhandled";
+  e.text = source.empty() || key_answer ? text : text + " [" + source + "]";
   pending_events_.push_back(e);
   if (events_file_) {
     char time_text[32];
@@ -369,11 +371,13 @@ std::vector<EventData> StringSimulation::take_events() {
 void StringSimulation::handle_key(const std::string& key, const std::string& source) {
   const io::UserRequestState before = requests_;
   const io::KeyBinding* b = io::apply_key(key, requests_);
+  // The answer viewers wait for: kind key_handled / key_unhandled, text exactly the key.
   if (b == nullptr) {
-    record_event("key_ignored", "key '" + key + "' has no sim meaning", source);
+    record_event("key_unhandled", key, source);
     return;
   }
-  record_event("key", "key '" + key + "': " + std::string(b->description), source);
+  record_event("key_handled", key, source);
+  record_event("request", std::string(b->description), source);
   if (requests_.tether0_cut && !before.tether0_cut && rig_->cut_tether(0) == 0)
     record_event("tether_cut", "tether 0 cut at its root", source);
 }

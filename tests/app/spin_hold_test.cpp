@@ -22,10 +22,14 @@ constexpr double kL0_m = 2000.0, kL1_m = 2200.0;
 constexpr double kReelStart_s = 3000.0;  // after the spin-up and the target capture
 constexpr double kRunEnd_s = 5 * 3600.0;
 
+// The thruster loop in isolation: with the electric model on, the algorithm's voltage damping
+// changes the potentials, hence the cone of this small, E-sail-dominated rig (2 km tethers at
+// a 2500 s spin carry ~1e-5 N centrifugal tension against ~1 mN of sail force), and the rate
+// it captures after the spin-up differs from the forced 2500 s by several per cent.
 io::SimOptions small_rig(const std::string& eventfile) {
   return test::make_options({"Nw=6", "Np=8", "L0init=2000", "reel_stored_init=1000",
                              "reel_capacity=3000", "threads=1", "eventfile=" + eventfile,
-                             "spinperiod=2500"});
+                             "spinperiod=2500", "electric_model=false"});
 }
 
 // The change_length events of every tether: +200 m at 0.1 m/s from kReelStart_s.
@@ -101,7 +105,8 @@ TEST(SpinControl, HoldsSpinRateAgainstReelingDisturbance) {
 // up over t_forced_spinup; the algorithm must not capture the rate of the first ticks as target.
 TEST(SpinControl, CapturesTargetAfterForcedSpinUp) {
   StringSimulation sim(test::make_options({"Nw=6", "Np=8", "L0init=2000", "threads=1",
-                                           "eventfile=", "t_forced_spinup=480"}),
+                                           "eventfile=", "t_forced_spinup=480",
+                                           "electric_model=false"}),
                        false);
   test::run_free(sim, "spin_control", 2 * 3600.0);
   EXPECT_NEAR(sim.rig().observables().spin_period_s, kSpinPeriod_s, 0.04 * kSpinPeriod_s);

@@ -96,8 +96,7 @@ int main(int argc, char** argv) {
       ves::idl::Event e;
       while (events.take(e)) {
         const ves::EventData ev = ves::dds::from_idl(e);
-        if ((ev.kind == "key" || ev.kind == "key_ignored") &&
-            ev.text.find("'" + key + "'") != std::string::npos) {
+        if ((ev.kind == "key_handled" || ev.kind == "key_unhandled") && ev.text == key) {
           std::printf("scene_probe: sim_node handled the key: %s: %s\n", ev.kind.c_str(),
                       ev.text.c_str());
           answered = true;

@@ -235,7 +235,7 @@ assert len(ev("script")) == 5, ev("script")
 assert [e["source"] for e in ev("script")] == [f"{script}:{i}" for i in range(1, 6)]
 # The reel speed beyond reel_maxspeed (0.1 m/s) was clamped and the event says so.
 assert ev("clamped", "reel_speed 3"), events
-assert ev("key_ignored") or ev("key"), events
+assert ev("key_unhandled") or ev("key_handled"), events
 # Tether 0 flew off with its Remote Unit: its distance from the spacecraft grows after the cut
 # while the other Remote Units stay near their radius.
 def dist(r, w):
