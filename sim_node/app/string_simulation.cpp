@@ -557,7 +557,7 @@ SceneData StringSimulation::scene(std::uint64_t tick) const {
     const StringInfo& info = rig_->string_info(s);
     Polyline line;
     line.reserve(static_cast<std::size_t>(info.n_nodes));
-    for (int k = info.n_nodes - 1; k >= 0; --k)  // root (xi = 1, last node) to tip
+    for (int k = 0; k < info.n_nodes; ++k)  // node 0 is the root (xi = 1), the last the tip
       line.push_back(to_array(rig_->node_position(s, k) - origin));
     if (info.kind == StringKind::kMain)
       sc.tethers.push_back(std::move(line));

@@ -291,7 +291,14 @@ void StringRig::initial_state() {
   // model on), so the rest lengths start consistent; then the spin equilibrium uses them.
   sync_slaved_nodes();
   if (p.thermal_model) update_thermal(0.0, true);
-  if (p.t_forced_spinup <= 0.0) initialise_steady_spin();
+  // Spun start: the discrete centrifugal equilibrium. Forced spin-up: straight and at rest, but
+  // each segment at its thermal rest length (a warm wire is longer than L0init: at 1 au the
+  // default wire is ~0.25 % longer, 4.9 m on 2 km, far more than the ~3e-5 centrifugal strain, so
+  // a rig laid out at L0init would start slack and bounce radially in slack-snap cycles).
+  if (p.t_forced_spinup <= 0.0)
+    initialise_steady_spin(spin_rate_target_);
+  else if (p.thermal_model)
+    initialise_steady_spin(0.0);
   sync_slaved_nodes();
   // Forces at t = 0 (the first kick uses them).
   set_wind(wind_->sample(0.0));
@@ -311,11 +318,12 @@ void StringRig::initial_state() {
 // Starts the rig spinning at 2 pi / spinperiod about +x in the discrete centrifugal equilibrium
 // of each radial chain (main tether, Remote Unit, extra tether), found by fixed-point iteration
 // on the tension T_j = Omega^2 sum_{outer} m_i rho_i and the stretch rho_{j+1} - rho_j =
-// rest_j (1 + T_j / EA_j). Auxiliary tethers are scaled to the new tip radius.
-void StringRig::initialise_steady_spin() {
+// rest_j (1 + T_j / EA_j). Auxiliary tethers are scaled to the new tip radius. omega = 0: the
+// chains straight, at rest, every segment at its (thermal) rest length.
+void StringRig::initialise_steady_spin(double omega_rad_per_s) {
   const StringRigParams& p = params_;
   StringRigState& st = state_;
-  const double W = spin_rate_target_;
+  const double W = omega_rad_per_s;
   std::vector<double> m, rest, ea, rho;
   std::vector<size_t> node;  // node index per chain element (SIZE_MAX: a point)
   std::vector<int> point;

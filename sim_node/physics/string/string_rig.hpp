@@ -244,7 +244,7 @@ class StringRig {
  private:
   void build_topology();
   void initial_state();
-  void initialise_steady_spin();
+  void initialise_steady_spin(double omega_rad_per_s);  // [rad/s] about +x
   void sync_slaved_nodes();
   void compute_point_masses(const double* lengths, double* out) const;
   void recompute_rest_factors(int s);
