@@ -34,6 +34,14 @@ FlightBridge::FlightBridge(const DdsConfig& config) : ep_(std::make_unique<Endpo
 
 FlightBridge::~FlightBridge() = default;
 
+void FlightBridge::forget_sim() {
+  const DdsConfig config = ep_->participant.config();
+  ep_.reset();  // leave the domain first: the new participant must not inherit anything
+  ep_ = std::make_unique<Endpoints>(config);
+  sim_seen_ = false;
+  finished_ = false;
+}
+
 const DdsConfig& FlightBridge::config() const {
   return ep_->participant.config();
 }

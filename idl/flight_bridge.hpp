@@ -44,10 +44,12 @@ class FlightBridge {
   bool sim_alive();                            // the Sensors writer of a sim is matched and alive
   bool sim_seen() const { return sim_seen_; }  // a sim was alive at some point
   bool sim_finished();                         // a sim published Status state "finished"
-  void forget_sim() {                          // after a loss: wait for a new sim
-    sim_seen_ = false;
-    finished_ = false;
-  }
+  // After a loss: wait for a new sim with a fresh participant and fresh endpoints. The old
+  // participant still holds the dead sim's proxies (matched until its 5 s lease ends) and
+  // transport state (the new sim may reuse the dead one's shared-memory ports), and with it the
+  // new sim's first Sensors sample was sometimes never delivered (issue 6). Throws like the
+  // constructor.
+  void forget_sim();
 
   void stop() { stop_.store(true); }
   std::atomic<bool>& request_stop_flag() { return stop_; }

@@ -166,7 +166,11 @@ class FlightNode {
         std::fprintf(stderr, "flight_node: sim_node on domain %d disappeared (after %llu ticks)\n",
                      options_.dds.domain_id, static_cast<unsigned long long>(ticks_));
         if (options_.exit_on_sim_lost) return finish(kExitSimLost);
+        // A new sim run starts from scratch: fresh DDS endpoints (no state of the dead sim),
+        // its own HardwareLimits (step_once() waits for them) and flight_init() again.
         bridge_.forget_sim();
+        runner_.clear_limits();
+        runner_.reset();
         have_sensors_ = false;
         run_id_ = 0;
         wait_started_ = Clock::now();

@@ -26,6 +26,8 @@ class FlightRunner {
   // Throws std::invalid_argument if a limit is NaN or negative where it must not be, or Nw < 0.
   void set_limits(const HardwareLimitsData& limits);
   bool has_limits() const { return has_limits_; }
+  // Forgets the limits (a new sim run brings its own; step() throws until set_limits()).
+  void clear_limits() { has_limits_ = false; }
   const HardwareLimitsData& limits() const { return limits_; }
 
   // One tick: on the first call after construction or reset(), flight_init() runs first, then

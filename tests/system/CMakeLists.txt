@@ -51,9 +51,6 @@ foreach(scenario ${ves_sim_node_scenarios})
   set_tests_properties(system_sim_node_${scenario} PROPERTIES LABELS system TIMEOUT 120)
   math(EXPR ves_sim_node_domain "${ves_sim_node_domain} + 1")
 endforeach()
-# Known bug (issue 6 report): flight_node --on-sim-lost wait sometimes (about 1 run in 3) never
-# answers the next sim_node's Sensors{0}. Enable again once flight_node_main's re-join is fixed.
-set_tests_properties(system_sim_node_sim_killed_wait PROPERTIES DISABLED TRUE)
 
 # Bodies-engine Lua models under sim_node's pacing with Scene and keys for viewers
 # (lua_session_system.sh, sim_node/app/lua_session.hpp); domain ids 200..203.

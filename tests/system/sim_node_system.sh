@@ -183,9 +183,9 @@ case "$scenario" in
     echo "sim_killed: flight_node said so and exited 3; outputs readable"
     ;;
   sim_killed_wait)
-    # --on-sim-lost wait: survives the kill and runs the next sim_node to its end. (Own domain:
-    # in the same domain right after the exit case above the waiting node sometimes never
-    # answers the new sim; see the report of issue 6.)
+    # --on-sim-lost wait: survives the kill and runs the next sim_node to its end, answering its
+    # first tick (the waiting flight node meets the new sim with a fresh participant; with the
+    # old one the new sim's Sensors{0} was sometimes never delivered, issue 6).
     start_flight "$work/flight_wait.log" --on-sim-lost wait
     start_sim "$work/sim2.log" --tmax 36000 --dt_flightalgo 1 --output "$work/killed2"
     sleep 2.5
@@ -203,6 +203,7 @@ case "$scenario" in
     # The waiting flight node ran the new sim to its end (exit 0 when the sim finished).
     [ "$rc" -eq 0 ] || fail "flight_node exit code $rc after the second sim finished"
     grep -q "ticks without flight commands" "$work/sim3.log" && fail "second sim unanswered"
+    grep -q "no commands from the flight node" "$work/sim3.log" && fail "a tick went unanswered"
     echo "sim_killed_wait: flight_node waited and ran the next sim_node"
     ;;
   cut_tether)
