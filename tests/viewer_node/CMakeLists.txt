@@ -16,10 +16,11 @@ ves_target_warnings(fake_scene_pub)
 find_program(VES_XVFB_EXECUTABLE Xvfb)
 if(VES_XVFB_EXECUTABLE)
   add_executable(viewer_xvfb_test viewer_xvfb_test.cpp)
-  add_dependencies(viewer_xvfb_test viewer_node fake_scene_pub)
+  add_dependencies(viewer_xvfb_test viewer_node fake_scene_pub sim_node)
   target_link_libraries(viewer_xvfb_test PRIVATE ves_viewer_core GTest::gtest GTest::gtest_main)
   target_compile_definitions(viewer_xvfb_test PRIVATE
-    VIEWER_NODE="$<TARGET_FILE:viewer_node>" FAKE_SCENE_PUB="$<TARGET_FILE:fake_scene_pub>")
+    VIEWER_NODE="$<TARGET_FILE:viewer_node>" FAKE_SCENE_PUB="$<TARGET_FILE:fake_scene_pub>"
+    SIM_NODE="$<TARGET_FILE:sim_node>")
   ves_target_warnings(viewer_xvfb_test)
   gtest_discover_tests(viewer_xvfb_test DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS viewer TIMEOUT 120)
