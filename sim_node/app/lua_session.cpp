@@ -20,8 +20,12 @@ double seconds_since(WallClock::time_point t0) {
   return std::chrono::duration<double>(WallClock::now() - t0).count();
 }
 
-const char* const kSessionOptionNames[] = {"pacing",    "speed",     "publish_scene", "scene_rate",
-                                           "domain_id", "partition", "dds_profile"};
+// sim_node options a Lua run takes (the rest go to lua::parse_run_options): pacing and DDS,
+// and the solar wind that vesGetSolarWind samples.
+const char* const kSessionOptionNames[] = {
+    "pacing", "speed", "publish_scene", "scene_rate", "domain_id", "partition", "dds_profile",
+    "realsw", "yyyymmdd", "hhmm", "nSW", "vSW", "r_AU", "SWangle", "omni_dir",
+    "fill_missing_years", "seed"};
 
 bool is_session_option(const std::string& name) {
   for (const char* n : kSessionOptionNames)
@@ -202,6 +206,17 @@ LuaSessionOptions split_session_options(int argc, char** argv, std::vector<std::
   o.domain_id = checked.get<int>("domain_id");
   o.partition = checked.get<std::string>("partition");
   o.dds_profile = checked.get<std::string>("dds_profile");
+  // vesGetSolarWind: the constant nominal wind unless --realsw true (OMNI data) is given.
+  o.solar_wind.realsw = checked.is_default("realsw") ? false : checked.get<bool>("realsw");
+  o.solar_wind.yyyymmdd = checked.get<int>("yyyymmdd");
+  o.solar_wind.hhmm = checked.get<int>("hhmm");
+  o.solar_wind.nSW_m3 = checked.get<double>("nSW");
+  o.solar_wind.vSW_m_s = checked.get<double>("vSW");
+  o.solar_wind.r_AU = checked.get<double>("r_AU");
+  o.solar_wind.swangle_deg = checked.get<double>("SWangle");
+  o.solar_wind.omni_dir = checked.get<std::string>("omni_dir");
+  o.solar_wind.fill_missing_years = checked.get<bool>("fill_missing_years");
+  o.solar_wind.seed = static_cast<std::uint64_t>(checked.get<std::int64_t>("seed")) + 1;
   if (o.pacing == "lockstep")
     throw io::OptionError(
         "option 'pacing' = 'lockstep' (command line): a bodies-engine Lua model has no flight "
@@ -216,6 +231,9 @@ std::string lua_session_usage() {
          "                          free (default): as fast as possible. No lockstep: a Lua\n"
          "                          model has no flight algorithm.\n"
          "  --speed S               simulated seconds per wall second (default 1)\n"
+         "  --realsw true           vesGetSolarWind from OMNI data (with --yyyymmdd, --hhmm,\n"
+         "                          --omni_dir); default: constant --nSW, --vSW (and --r_AU,\n"
+         "                          --SWangle) as for the string engine\n"
          "  --publish_scene auto|true|false   Scene for viewer_node, keys from viewers\n"
          "                          (auto: with realtime pacing only)\n"
          "  --scene_rate R          Scene samples per wall second (default 10)\n"
@@ -284,6 +302,7 @@ int run_lua_main(int argc, char** argv) {
   }
   try {
     lua::ModelRunner runner(std::cerr);
+    runner.context().solar_wind = make_solar_wind(session.solar_wind);
     if (!session.needed()) return runner.run(options);
     LuaSession s(session, runner);
     runner.set_tick_hook([&s](lua::ModelRunner&) { s.on_tick(); });

@@ -16,6 +16,8 @@
 // algorithm to wait for (`--pacing lockstep` is a usage error).
 #pragma once
 
+#include "environment/solar_wind.hpp"
+
 #include <string>
 #include <vector>
 
@@ -35,6 +37,13 @@ struct LuaSessionOptions {
   int domain_id = 0;
   std::string partition = "vesvision";
   std::string dds_profile = "ves_local";
+  // The solar wind vesGetSolarWind samples: constant nSW, vSW by default; --realsw true for
+  // OMNI data (then yyyymmdd, hhmm, omni_dir apply as for the string engine).
+  SolarWindOptions solar_wind = [] {
+    SolarWindOptions w;
+    w.realsw = false;
+    return w;
+  }();
   bool scene_enabled() const {
     return publish_scene == "true" || (publish_scene == "auto" && pacing == "realtime");
   }

@@ -66,3 +66,16 @@ foreach(scenario scene_keys realtime free_scene lockstep)
   set_tests_properties(system_lua_session_${scenario} PROPERTIES LABELS system TIMEOUT 120)
   math(EXPR ves_lua_session_domain "${ves_lua_session_domain} + 1")
 endforeach()
+
+# Lua models sample the solar wind of the sim_node options: r_AU = 2 quarters the density,
+# SWangle = 90 deg turns the flow to +y; realsw=true without data stops with the download hint.
+add_test(NAME system_lua_solar_wind_options
+         COMMAND sim_node --model ${CMAKE_CURRENT_SOURCE_DIR}/lua_solar_wind_model.lua
+                 --nSW 8e6 --vSW 500e3 --r_AU 2 --SWangle 90)
+set_tests_properties(system_lua_solar_wind_options PROPERTIES LABELS system
+  PASS_REGULAR_EXPRESSION "solar wind n = 2e\\+06 1/m\\^3, v = \\([-0-9.e+]+, 500000, 0\\) m/s")
+add_test(NAME system_lua_solar_wind_missing_data
+         COMMAND sim_node --model ${CMAKE_CURRENT_SOURCE_DIR}/lua_solar_wind_model.lua
+                 --realsw true --omni_dir ${CMAKE_CURRENT_BINARY_DIR}/no_omni_here)
+set_tests_properties(system_lua_solar_wind_missing_data PROPERTIES LABELS system
+  PASS_REGULAR_EXPRESSION "scripts/download-omni")
