@@ -23,20 +23,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 model="$here/lua_keys_model.lua"
 work=$(mktemp -d "${TMPDIR:-/tmp}/ves_lua_${scenario}_XXXXXX")
 partition="ves_lua_${scenario}_$$"
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null; done
-  rm -rf "$work"
-}
-trap cleanup EXIT
-fail() {
-  echo "FAIL ($scenario): $*" >&2
-  for f in "$work"/*.log; do
-    [ -f "$f" ] && { echo "---- $f" >&2; tail -20 "$f" >&2; }
-  done
-  exit 1
-}
-export SKIP_DEFAULT_XML_FILE=1
+. "$(cd "$(dirname "$0")" && pwd)/system_test_lib.sh"
 dds=(--domain_id "$domain" --partition "$partition")
 cd "$work" || exit 1
 

@@ -23,20 +23,7 @@ flight=$3
 domain=$4
 work=$(mktemp -d "${TMPDIR:-/tmp}/ves_system_${scenario}_XXXXXX")
 partition="ves_${scenario}_$$"
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null; done
-  rm -rf "$work"
-}
-trap cleanup EXIT
-fail() {
-  echo "FAIL ($scenario): $*" >&2
-  for f in "$work"/*.log; do
-    [ -f "$f" ] && { echo "---- $f" >&2; tail -20 "$f" >&2; }
-  done
-  exit 1
-}
-export SKIP_DEFAULT_XML_FILE=1
+. "$(cd "$(dirname "$0")" && pwd)/system_test_lib.sh"
 
 # A small rig: 6 tethers of 2 km, 8 points; constant solar wind; CSV output every 60 s.
 rig=(--realsw=false --Nw 6 --Np 8 --L0init 2000 --reel_stored_init 1000 --dt_output 60
