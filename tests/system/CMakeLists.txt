@@ -41,7 +41,8 @@ target_link_libraries(scene_probe PRIVATE ves_dds)
 ves_target_warnings(scene_probe)
 
 set(ves_sim_node_scenarios determinism flight_first sim_first flight_killed_continue
-                           flight_killed_stop sim_killed sim_killed_wait cut_tether scene)
+                           flight_killed_stop sim_killed sim_killed_wait cut_tether scene
+                           realtime)
 set(ves_sim_node_domain 191)
 foreach(scenario ${ves_sim_node_scenarios})
   add_test(NAME system_sim_node_${scenario}

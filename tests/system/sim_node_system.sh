@@ -99,6 +99,30 @@ case "$scenario" in
     cmp -s "$work/none.csv" "$work/free.csv" && fail "the algorithm had no effect on the run"
     echo "determinism: $records records identical (lock-step over DDS vs free in-process)"
     ;;
+  realtime)
+    # Both nodes on their own clocks at speed 400: 3600 simulated s in ~9 wall s. The flight
+    # node runs spin_control every dt_flightalgo / speed on the newest Sensors; its commands
+    # apply at the next tick boundary (here: the potentiometers it sets at init).
+    start_flight "$work/flight.log" --pacing realtime --speed 400
+    "$sim" "${rig[@]}" "${dds_sim[@]}" --pacing realtime --speed 400 --tmax 3600 \
+      --output "$work/run" >"$work/sim.log" 2>&1 &
+    sim_pid=$!
+    pids+=("$sim_pid")
+    wait_exit "$sim_pid" 60 || fail "realtime sim_node exited $?"
+    wait_exit "$flight_pid" 15 || fail "realtime flight_node exited $? (expected 0: sim finished)"
+    csv_ok "$work/run.csv"
+    grep -q "realtime pacing: lateness median" "$work/sim.log" || fail "no pacing report"
+    python3 - "$work/run.csv" <<'PY' || fail "the realtime flight node's commands were not applied"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1], newline="")))
+key = [k for k in rows[0] if k.startswith("potentiometer[0]")][0]
+late = [float(r[key]) for r in rows if float(r["time [s]"]) >= 600]
+assert late and all(v > 0 for v in late), late[:5]
+t_end = float(rows[-1]["time [s]"])
+assert t_end == 3600, t_end
+PY
+    echo "realtime: flight_node commands applied on its own clock; $(grep 'realtime pacing' "$work/sim.log")"
+    ;;
   flight_first | sim_first)
     if [ "$scenario" = flight_first ]; then
       start_flight "$work/flight.log"
