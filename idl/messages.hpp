@@ -172,9 +172,9 @@ struct SceneData {
   std::vector<double> potdrops_V;
   std::string info;
   std::string message;
-  std::string window_title;        // vesSetWindowTitle; empty: "Virtual Electric Sail"
-  double rcamera_m = 0;            // initial camera distance [m]; 0: fitted to the scene
-  double solar_wind_epoch_s = 0;   // Unix time (UTC) of the solar wind at sim time 0 [s]
+  std::string window_title;       // vesSetWindowTitle; empty: "Virtual Electric Sail"
+  double rcamera_m = 0;           // initial camera distance [m]; 0: fitted to the scene
+  double solar_wind_epoch_s = 0;  // Unix time (UTC) of the solar wind at sim time 0 [s]
   std::vector<SolarWindSampleData> solar_wind_history;
   std::vector<ThrustSampleData> thrust_history;
   std::vector<SceneBodyData> bodies;

@@ -33,13 +33,13 @@ extern "C" {
 #endif
 
 /* ---- return codes ------------------------------------------------------------------------- */
-#define VES_OK 0            /* success, value accepted unchanged */
-#define VES_CLAMPED 1       /* value too large (or out of range): the closest allowed was set */
-#define VES_TOO_SMALL 2     /* set_resistance only: value too small, the closest was set */
-#define VES_EINVAL (-1)     /* NaN/infinite argument or NULL pointer: nothing was set */
-#define VES_EINDEX (-2)     /* tether index w outside 0..Nw-1: nothing was set */
-#define VES_EUNAVAIL (-3)   /* not available: no aux/extra tethers in this rig, or called
-                               outside flight_init()/flight_step() */
+#define VES_OK 0        /* success, value accepted unchanged */
+#define VES_CLAMPED 1   /* value too large (or out of range): the closest allowed was set */
+#define VES_TOO_SMALL 2 /* set_resistance only: value too small, the closest was set */
+#define VES_EINVAL (-1) /* NaN/infinite argument or NULL pointer: nothing was set */
+#define VES_EINDEX (-2) /* tether index w outside 0..Nw-1: nothing was set */
+/* Not available: no aux/extra tethers in this rig, or called outside the entry points. */
+#define VES_EUNAVAIL (-3)
 
 /* ---- entry points the user's algorithm defines ---------------------------------------------- */
 
@@ -69,11 +69,11 @@ double get_scpot(void);
 /* Unit vector from the spacecraft to the tip (Remote Unit) of tether w, Sun-spacecraft frame,
  * from the camera system. Returns VES_OK, VES_EINDEX or VES_EUNAVAIL (outputs set to NaN), or
  * VES_EINVAL if a pointer is NULL. */
-int get_tether_tip_direction(int w, double *ux, double *uy, double *uz);
+int get_tether_tip_direction(int w, double* ux, double* uy, double* uz);
 
 /* Unit vector along the root of tether w (leaving the spacecraft), Sun-spacecraft frame, from
  * the camera system. Return codes as get_tether_tip_direction. */
-int get_tether_root_direction(int w, double *ux, double *uy, double *uz);
+int get_tether_root_direction(int w, double* ux, double* uy, double* uz);
 
 /* Tension of tether w at its root [N]. */
 double get_tension(int w);
@@ -83,7 +83,7 @@ double get_plasma_density(void);
 
 /* Solar wind from the ion detector: density n [1/m^3] and velocity (vx, vy, vz) [m/s] in the
  * Sun-spacecraft frame. Return codes as get_tether_tip_direction. */
-int get_solar_wind(double *n, double *vx, double *vy, double *vz);
+int get_solar_wind(double* n, double* vx, double* vy, double* vz);
 
 /* Estimated length of tether w remaining on its reel [m]. */
 double get_tether_remaining_length(int w);
@@ -108,12 +108,12 @@ double get_reel_command_timeremain(int w);
  * is set, the voltage first (0 <= V <= gun_maxvoltage), then the current
  * (0 <= I <= min(gun_maxcurrent, gun_perveance V^1.5, gun_maxpower / V)). The values actually
  * set are returned in *I and *V at once. VES_EINVAL (NULL, NaN, infinite): *I, *V unchanged. */
-int set_gun_CV(double *I, double *V);
+int set_gun_CV(double* I, double* V);
 
 /* Set the control resistor of tether w to *R [Ohm], 0 <= R <= max_resistance. Returns VES_OK,
  * VES_CLAMPED (1) if too large, VES_TOO_SMALL (2) if too small (negative); the closest value is
  * set and returned in *R. VES_EINVAL / VES_EINDEX: nothing set, *R unchanged. */
-int set_resistance(int w, double *R);
+int set_resistance(int w, double* R);
 
 /* ---- reels ------------------------------------------------------------------------------------
  * Reel modes: (1) steady, waiting for command, (2) moving, waiting for command, (3) executing a
@@ -165,7 +165,7 @@ int set_additional_force(double dFds);
 
 /* Show msg on the viewers' screen (and in the event log). At most 255 bytes are sent: returns
  * VES_OK, VES_CLAMPED if msg was truncated, VES_EINVAL if msg is NULL. */
-int write_message(const char *msg);
+int write_message(const char* msg);
 
 /* 1 if the user has requested the "potential damping mode", else 0. */
 int damping_mode_requested(void);

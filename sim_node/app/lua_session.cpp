@@ -23,9 +23,11 @@ double seconds_since(WallClock::time_point t0) {
 // sim_node options a Lua run takes (the rest go to lua::parse_run_options): pacing and DDS,
 // and the solar wind that vesGetSolarWind samples.
 const char* const kSessionOptionNames[] = {
-    "pacing", "speed", "publish_scene", "scene_rate", "domain_id", "partition", "dds_profile",
-    "realsw", "yyyymmdd", "hhmm", "nSW", "vSW", "r_AU", "SWangle", "omni_dir",
-    "fill_missing_years", "seed"};
+    "pacing",    "speed",     "publish_scene", "scene_rate",
+    "domain_id", "partition", "dds_profile",   "realsw",
+    "yyyymmdd",  "hhmm",      "nSW",           "vSW",
+    "r_AU",      "SWangle",   "omni_dir",      "fill_missing_years",
+    "seed"};
 
 bool is_session_option(const std::string& name) {
   for (const char* n : kSessionOptionNames)

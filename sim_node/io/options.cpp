@@ -298,8 +298,8 @@ std::vector<OptionSpec> build_registry() {
   r.push_back(make("thermal_dt", &S::thermal_dt, "5", "s",
                    "Simulated time between wire temperature updates", el, "> 0", positive()));
   r.push_back(make("coulomb_dt", &S::coulomb_dt, "1", "s",
-                   "Simulated time between Coulomb repulsion force updates (coulomb_repulsion)",
-                   el, "> 0", positive()));
+                   "Simulated time between Coulomb repulsion force updates (coulomb_repulsion)", el,
+                   "> 0", positive()));
   r.push_back(make("reel_min_leader", &S::reel_min_leader, "1e3", "m",
                    "Shortest main tether outlet a reel keeps out (the reel counts as full there)",
                    el, ">= 0", non_negative()));
@@ -358,8 +358,8 @@ std::vector<OptionSpec> build_registry() {
                    "answers again) or stop (end the run, outputs kept)",
                    run, "continue or stop", one_of({"continue", "stop"})));
   r.push_back(make("scene_rate", &S::scene_rate, "10", "1/s",
-                   "Scene samples per wall second published for viewers (0: none)", run,
-                   ">= 0", non_negative()));
+                   "Scene samples per wall second published for viewers (0: none)", run, ">= 0",
+                   non_negative()));
   r.push_back(make("publish_scene", &S::publish_scene, "auto", "",
                    "Publish Scene, Events and Status over DDS for viewers and take their key "
                    "requests: auto (pacing=free: no; lockstep, realtime: yes), true or false",

@@ -102,39 +102,39 @@ struct SimOptions {
   double thermal_expansion{};          // [1/K] wire linear thermal expansion coefficient
 
   // --- Added by vesvision for the later issues (docs/options.md) ----------------------------
-  double tether_voltage{};      // [V] tether voltage until the electron gun model sets it
-  double reel_capacity{};       // [m] tether length a full main reel holds
-  double reel_stored_init{};    // [m] tether length on each main reel at t = 0
-  double resistivity{};         // [Ohm m] electric resistivity of the wire material
-  double wire_heat_capacity{};  // [J/(kg K)] specific heat capacity of the wire material
-  bool electric_model{};        // solve the tether circuits (else fixed tether_voltage)
-  double electric_dt{};         // [s] between circuit solves
-  bool thermal_model{};         // wire temperatures drive the rest length
-  double thermal_dt{};          // [s] between temperature updates
-  double coulomb_dt{};          // [s] between Coulomb force updates
-  double reel_min_leader{};     // [m] shortest outlet a main reel keeps out
-  std::string omni_dir;         // folder of the OMNI yearly files ("" -> $VES_OMNI_DIR, ...)
-  bool fill_missing_years{};    // continue past the data with synthetic wind
-  double dt_output{};           // [s] interval of the time-series output
-  std::string output;           // output file base name (".csv" / ".nc" appended)
-  std::string output_format;    // csv | netcdf | both
-  int output_flush_every{};     // records between flushes of the output files
-  std::string pacing;           // lockstep | realtime | free
-  std::string algorithm;        // flight algorithm for pacing=free ("none": none)
-  double flight_timeout{};      // [s] lock-step wait for the flight node per tick
+  double tether_voltage{};         // [V] tether voltage until the electron gun model sets it
+  double reel_capacity{};          // [m] tether length a full main reel holds
+  double reel_stored_init{};       // [m] tether length on each main reel at t = 0
+  double resistivity{};            // [Ohm m] electric resistivity of the wire material
+  double wire_heat_capacity{};     // [J/(kg K)] specific heat capacity of the wire material
+  bool electric_model{};           // solve the tether circuits (else fixed tether_voltage)
+  double electric_dt{};            // [s] between circuit solves
+  bool thermal_model{};            // wire temperatures drive the rest length
+  double thermal_dt{};             // [s] between temperature updates
+  double coulomb_dt{};             // [s] between Coulomb force updates
+  double reel_min_leader{};        // [m] shortest outlet a main reel keeps out
+  std::string omni_dir;            // folder of the OMNI yearly files ("" -> $VES_OMNI_DIR, ...)
+  bool fill_missing_years{};       // continue past the data with synthetic wind
+  double dt_output{};              // [s] interval of the time-series output
+  std::string output;              // output file base name (".csv" / ".nc" appended)
+  std::string output_format;       // csv | netcdf | both
+  int output_flush_every{};        // records between flushes of the output files
+  std::string pacing;              // lockstep | realtime | free
+  std::string algorithm;           // flight algorithm for pacing=free ("none": none)
+  double flight_timeout{};         // [s] lock-step wait for the flight node per tick
   std::string flight_lost_policy;  // continue | stop
-  double scene_rate{};          // [1/s] scene samples per wall second for viewers
-  std::string publish_scene;    // auto (free: no, else yes) | true | false
-  double sensor_noise{};        // [1] relative noise on the virtual sensors
-  std::string partition;        // DDS partition of the run
-  std::string dds_profile;      // DDS participant profile
-  double speed{};               // [1] simulated seconds per wall second with realtime pacing
-  int domain_id{};              // DDS domain id
-  std::int64_t seed{};          // random generator seed (sensor noise, gap filling)
-  std::string engine;           // string | bodies
-  std::string model;            // Lua model file for the bodies engine
-  int threads{};                // OpenMP threads, 0: the OpenMP default
-  double progress{};            // [s] wall time between progress lines, 0: none
+  double scene_rate{};             // [1/s] scene samples per wall second for viewers
+  std::string publish_scene;       // auto (free: no, else yes) | true | false
+  double sensor_noise{};           // [1] relative noise on the virtual sensors
+  std::string partition;           // DDS partition of the run
+  std::string dds_profile;         // DDS participant profile
+  double speed{};                  // [1] simulated seconds per wall second with realtime pacing
+  int domain_id{};                 // DDS domain id
+  std::int64_t seed{};             // random generator seed (sensor noise, gap filling)
+  std::string engine;              // string | bodies
+  std::string model;               // Lua model file for the bodies engine
+  int threads{};                   // OpenMP threads, 0: the OpenMP default
+  double progress{};               // [s] wall time between progress lines, 0: none
 };
 
 // One registered option.

@@ -12,9 +12,10 @@
 // - Both files are written in place under their final names (no temporary name), and flushed
 //   (fflush / nc_sync) every `flush_every` records, so a run that is killed leaves files readable
 //   up to the last flushed record (in netCDF, a record being written when the process died may
-//   be present with some values at the fill value NaN), and a user can watch the CSV grow. A netCDF-4 file
-//   that is open for writing is locked by HDF5: read it live with HDF5_USE_FILE_LOCKING=FALSE.
-//   An existing file of the same name is replaced when the writer opens.
+//   be present with some values at the fill value NaN), and a user can watch the CSV grow. A
+//   netCDF-4 file that is open for writing is locked by HDF5: read it live with
+//   HDF5_USE_FILE_LOCKING=FALSE. An existing file of the same name is replaced when the writer
+//   opens.
 // - Not thread-safe: one writer is used from one thread (the netCDF library is not thread-safe).
 #pragma once
 

@@ -104,9 +104,8 @@ TEST(SpinControl, HoldsSpinRateAgainstReelingDisturbance) {
 // Regression of the lock-step main job (spin period ~7100 s): the rig starts at rest and is spun
 // up over t_forced_spinup; the algorithm must not capture the rate of the first ticks as target.
 TEST(SpinControl, CapturesTargetAfterForcedSpinUp) {
-  StringSimulation sim(test::make_options({"Nw=6", "Np=8", "L0init=2000", "threads=1",
-                                           "eventfile=", "t_forced_spinup=480",
-                                           "electric_model=false"}),
+  StringSimulation sim(test::make_options({"Nw=6", "Np=8", "L0init=2000", "threads=1", "eventfile=",
+                                           "t_forced_spinup=480", "electric_model=false"}),
                        false);
   test::run_free(sim, "spin_control", 2 * 3600.0);
   EXPECT_NEAR(sim.rig().observables().spin_period_s, kSpinPeriod_s, 0.04 * kSpinPeriod_s);

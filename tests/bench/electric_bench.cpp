@@ -74,8 +74,7 @@ void BM_ThermalTether(benchmark::State& st) {
   std::vector<double> t(kNp, 300.0);
   const WireThermalParams p;
   for (auto _ : st) {
-    advance_tether_temperatures(p, kNp, rig.pos[0].data(), Vec3(-1, 0, 0), nullptr, 0.1,
-                                t.data());
+    advance_tether_temperatures(p, kNp, rig.pos[0].data(), Vec3(-1, 0, 0), nullptr, 0.1, t.data());
     benchmark::DoNotOptimize(t.data());
   }
 }

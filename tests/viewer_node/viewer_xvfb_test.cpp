@@ -433,11 +433,13 @@ TEST_F(ViewerXvfb, LateJoinerGetsTheWholeScreenFromItsFirstScene) {
 
 TEST_F(ViewerXvfb, RealSimNodeRunIsDrawn) {
   // sim_node itself (not the stand-in): a 12-tether rig in real time at speed 500 with Scene.
+  // clang-format off
   pub_.start({SIM_NODE, "--realsw=false", "--Nw", "12", "--Np", "10", "--pacing", "realtime",
               "--speed", "500", "--tmax", "1e6", "--publish_scene", "true", "--scene_rate", "5",
               "--domain_id", "219", "--partition", partition(), "--output", path("simrun"),
               "--eventfile=", "--progress", "0"},
              path("sim_node.log"));
+  // clang-format on
   const std::string shot = path("real_sim.ppm");
   std::string out;
   ASSERT_EQ(run_viewer(219, {"--no-fog", "--screenshot", shot, "--exit-after", "5"}, &out), 0)
@@ -445,8 +447,8 @@ TEST_F(ViewerXvfb, RealSimNodeRunIsDrawn) {
   EXPECT_NE(out.find("title \"Virtual Electric Sail\""), std::string::npos) << out;
   const Image img = read_image(shot);
   const Rect& view = layout_.view3d;
-  EXPECT_GT(count(img, view, colours::kTether), 500);      // 12 tethers of 20 km
-  EXPECT_GT(count(img, view, colours::kRemoteUnit), 50);   // their Remote Units
+  EXPECT_GT(count(img, view, colours::kTether), 500);     // 12 tethers of 20 km
+  EXPECT_GT(count(img, view, colours::kRemoteUnit), 50);  // their Remote Units
   const Rect centre{view.x_mid() - 150, view.y_mid() - 120, view.x_mid() + 150, view.y_mid() + 120};
   EXPECT_GT(count(img, centre, colours::kWindArrow), 100);  // the wind along +x
   // The panels fill from the sim's own history: thrust left of now, solar wind on both sides.

@@ -6,7 +6,7 @@
 
 namespace ves {
 
-using Vec3 = Eigen::Vector3d;     // a 3-vector; the unit is given where it is used
+using Vec3 = Eigen::Vector3d;  // a 3-vector; the unit is given where it is used
 using Mat3 = Eigen::Matrix3d;
 using Quat = Eigen::Quaterniond;  // unit quaternion (w = s, x, y, z), body -> world rotation
 

@@ -14,9 +14,9 @@
 namespace ves {
 
 namespace constants {
-constexpr double kEps0_F_per_m = 8.8541878128e-12;    // vacuum permittivity [F/m]
-constexpr double kProtonMass_kg = 1.67262192369e-27;   // [kg]
-constexpr double kElectronMass_kg = 9.1093837015e-31;  // [kg]
+constexpr double kEps0_F_per_m = 8.8541878128e-12;       // vacuum permittivity [F/m]
+constexpr double kProtonMass_kg = 1.67262192369e-27;     // [kg]
+constexpr double kElectronMass_kg = 9.1093837015e-31;    // [kg]
 constexpr double kElementaryCharge_C = 1.602176634e-19;  // [C]
 constexpr double kPi = 3.14159265358979323846;
 }  // namespace constants
