@@ -19,14 +19,11 @@
 #include <utility>
 #include <vector>
 
-#include "dds_convert.hpp"
-#include "dds_node.hpp"
-#include "vesvisionPubSubTypes.h"
+#include "probe_link.hpp"
 
 namespace {
 
 using ves::dds::Clock;
-using ves::dds::Millis;
 
 int fail(const std::string& what) {
   std::fprintf(stderr, "lua_scene_probe: FAIL: %s\n", what.c_str());
@@ -76,21 +73,9 @@ int main(int argc, char** argv) {
   const auto t0 = Clock::now();
   const auto deadline =
       t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
-  ves::dds::Participant participant(cfg);
-  ves::dds::Reader<ves::idl::Scene, ves::idl::ScenePubSubType> scenes(
-      participant, ves::dds::kSceneTopic, "ves_scene_reader");
-  ves::dds::Reader<ves::idl::Event, ves::idl::EventPubSubType> events(
-      participant, ves::dds::kEventsTopic, "ves_events_reader");
-  ves::dds::Writer<ves::idl::UserRequest, ves::idl::UserRequestPubSubType> requests(
-      participant, ves::dds::kUserRequestsTopic, "ves_user_requests_writer");
-
+  ves::test::ProbeLink link(cfg);
   ves::idl::Scene sample;
-  bool got = false;
-  while (!got && Clock::now() < deadline) {
-    scenes.wait_event(Millis(50));
-    got = scenes.take(sample);
-  }
-  if (!got) return fail("no Scene sample within the timeout");
+  if (!link.next_scene(deadline, sample)) return fail("no Scene sample within the timeout");
   const ves::SceneData first = ves::dds::from_idl(sample);
   std::printf("lua_scene_probe: first Scene after %.0f ms: t = %g s, %zu bodies, title '%s'\n",
               std::chrono::duration<double, std::milli>(Clock::now() - t0).count(), first.time_s,
@@ -118,42 +103,21 @@ int main(int argc, char** argv) {
   }
 
   for (const auto& [key, expect_handled] : keys) {
-    ves::UserRequestData r;
-    r.key = key;
-    r.source = "lua_scene_probe";
-    bool answered = false;
-    auto next_send = Clock::now();
-    while (!answered && Clock::now() < deadline) {
-      if (Clock::now() >= next_send && requests.matched() > 0) {
-        ves::idl::UserRequest out = ves::dds::to_idl(r);
-        requests.write(out);
-        next_send = Clock::now() + Millis(2000);
-      }
-      events.wait_event(Millis(50));
-      ves::idl::Event e;
-      while (events.take(e)) {
-        const ves::EventData ev = ves::dds::from_idl(e);
-        if ((ev.kind != "key_handled" && ev.kind != "key_unhandled") || ev.text != key) continue;
-        std::printf("lua_scene_probe: key '%s' answered %s at t = %g s\n", key.c_str(),
-                    ev.kind.c_str(), ev.time_s);
-        if ((ev.kind == "key_handled") != expect_handled)
-          return fail("key '" + key + "' answered " + ev.kind + ", expected " +
-                      (expect_handled ? "key_handled" : "key_unhandled"));
-        answered = true;
-      }
-    }
-    if (!answered) return fail("no key_handled/key_unhandled answer for key '" + key + "'");
+    const ves::EventData ev = link.send_key(key, "lua_scene_probe", deadline);
+    if (ev.kind.empty()) return fail("no key_handled/key_unhandled answer for key '" + key + "'");
+    std::printf("lua_scene_probe: key '%s' answered %s at t = %g s\n", key.c_str(), ev.kind.c_str(),
+                ev.time_s);
+    if ((ev.kind == "key_handled") != expect_handled)
+      return fail("key '" + key + "' answered " + ev.kind + ", expected " +
+                  (expect_handled ? "key_handled" : "key_unhandled"));
   }
 
   if (!info_contains.empty()) {
     bool seen = false;
     ves::SceneData last;
-    while (!seen && Clock::now() < deadline) {
-      scenes.wait_event(Millis(50));
-      while (scenes.take(sample)) {
-        last = ves::dds::from_idl(sample);
-        if (last.info.find(info_contains) != std::string::npos) seen = true;
-      }
+    while (!seen && link.next_scene(deadline, sample)) {
+      last = ves::dds::from_idl(sample);
+      seen = last.info.find(info_contains) != std::string::npos;
     }
     if (!seen) return fail("no Scene with the info string containing '" + info_contains + "'");
     std::printf("lua_scene_probe: info '%s' at t = %g s\n", last.info.c_str(), last.time_s);

@@ -13,14 +13,11 @@
 #include <cstring>
 #include <string>
 
-#include "dds_convert.hpp"
-#include "dds_node.hpp"
-#include "vesvisionPubSubTypes.h"
+#include "probe_link.hpp"
 
 namespace {
 
 using ves::dds::Clock;
-using ves::dds::Millis;
 
 int fail(const char* what) {
   std::fprintf(stderr, "scene_probe: FAIL: %s\n", what);
@@ -50,21 +47,9 @@ int main(int argc, char** argv) {
   const auto t0 = Clock::now();
   const auto deadline =
       t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
-  ves::dds::Participant participant(cfg);
-  ves::dds::Reader<ves::idl::Scene, ves::idl::ScenePubSubType> scenes(
-      participant, ves::dds::kSceneTopic, "ves_scene_reader");
-  ves::dds::Reader<ves::idl::Event, ves::idl::EventPubSubType> events(
-      participant, ves::dds::kEventsTopic, "ves_events_reader");
-  ves::dds::Writer<ves::idl::UserRequest, ves::idl::UserRequestPubSubType> requests(
-      participant, ves::dds::kUserRequestsTopic, "ves_user_requests_writer");
-
+  ves::test::ProbeLink link(cfg);
   ves::idl::Scene sample;
-  bool got = false;
-  while (!got && Clock::now() < deadline) {
-    scenes.wait_event(Millis(50));
-    got = scenes.take(sample);
-  }
-  if (!got) return fail("no Scene sample within the timeout");
+  if (!link.next_scene(deadline, sample)) return fail("no Scene sample within the timeout");
   const double first_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   const ves::SceneData scene = ves::dds::from_idl(sample);
   std::printf(
@@ -80,30 +65,10 @@ int main(int argc, char** argv) {
     return fail("the thrust history is not a time series");
 
   if (!key.empty()) {
-    // Send the key until sim_node reports it in an Event (the first may precede the match).
-    ves::UserRequestData r;
-    r.key = key;
-    r.source = "scene_probe";
-    bool answered = false;
-    auto next_send = Clock::now();
-    while (!answered && Clock::now() < deadline) {
-      if (Clock::now() >= next_send && requests.matched() > 0) {
-        ves::idl::UserRequest out = ves::dds::to_idl(r);
-        requests.write(out);
-        next_send = Clock::now() + Millis(2000);
-      }
-      events.wait_event(Millis(50));
-      ves::idl::Event e;
-      while (events.take(e)) {
-        const ves::EventData ev = ves::dds::from_idl(e);
-        if ((ev.kind == "key_handled" || ev.kind == "key_unhandled") && ev.text == key) {
-          std::printf("scene_probe: sim_node handled the key: %s: %s\n", ev.kind.c_str(),
-                      ev.text.c_str());
-          answered = true;
-        }
-      }
-    }
-    if (!answered) return fail("the key request was not handled by sim_node");
+    const ves::EventData ev = link.send_key(key, "scene_probe", deadline);
+    if (ev.kind.empty()) return fail("the key request was not handled by sim_node");
+    std::printf("scene_probe: sim_node handled the key: %s: %s\n", ev.kind.c_str(),
+                ev.text.c_str());
   }
   return 0;
 }
