@@ -185,14 +185,9 @@ int run_string(const io::Options& opts) {
         sim.apply(actuators);  // real time: the newest commands, at this tick boundary
       }
     }
-    if (bridge) {
-      for (const EventData& e : sim.take_events()) {
-        std::cout << "event t=" << e.time_s << " s " << e.kind << ": " << e.text << "\n";
-        bridge->publish_event(e);
-      }
-    } else {
-      for (const EventData& e : sim.take_events())
-        std::cout << "event t=" << e.time_s << " s " << e.kind << ": " << e.text << "\n";
+    for (const EventData& e : sim.take_events()) {
+      std::cout << "event t=" << e.time_s << " s " << e.kind << ": " << e.text << "\n";
+      if (bridge) bridge->publish_event(e);
     }
 
     const double t_next = tmax >= 0 ? std::min(t_k + dt_tick, tmax) : t_k + dt_tick;
