@@ -8,7 +8,6 @@
 
 #include "environment/solar_wind_epoch.hpp"
 #include "environment/string_rig_environment.hpp"
-#include "hardware_clamp.hpp"
 
 namespace ves::app {
 namespace {
