@@ -1,6 +1,8 @@
 // SimBridge implementation (sim_bridge.hpp).
 #include "sim_bridge.hpp"
 
+#include <sched.h>
+
 #include <algorithm>
 
 #include "dds_convert.hpp"
@@ -71,22 +73,32 @@ void SimBridge::publish_sensors(const SensorsData& sensors) {
   ep_->sensors.write(sample);
 }
 
+bool SimBridge::take_answer(std::uint64_t tick, ActuatorsData& out) {
+  while (ep_->actuators.take(ep_->actuators_sample)) {
+    const auto& s = ep_->actuators_sample;
+    if (s.run_id() == run_id_ && s.tick() == tick) {
+      out = from_idl(s);
+      return true;
+    }
+    ++discarded_;
+  }
+  return false;
+}
+
 SimBridge::WaitResult SimBridge::wait_actuators(std::uint64_t tick, Millis timeout,
                                                 ActuatorsData& out, Millis lost_grace) {
   const auto start = Clock::now();
   const auto deadline = start + timeout;
   auto no_flight_since = Clock::time_point::max();
   auto& reader = ep_->actuators;
+  for (const auto poll_end = start + poll_before_block_; Clock::now() < poll_end;) {
+    if (take_answer(tick, out)) return WaitResult::kReceived;
+    if (stop_.load()) return WaitResult::kStopped;
+    sched_yield();
+  }
   for (;;) {
     // Drain first: data may already be waiting (no missed wake-ups).
-    while (reader.take(ep_->actuators_sample)) {
-      const auto& s = ep_->actuators_sample;
-      if (s.run_id() == run_id_ && s.tick() == tick) {
-        out = from_idl(s);
-        return WaitResult::kReceived;
-      }
-      ++discarded_;
-    }
+    if (take_answer(tick, out)) return WaitResult::kReceived;
     if (stop_.load()) return WaitResult::kStopped;
     republish_limits_on_new_reader();
     const auto now = Clock::now();

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -42,11 +43,16 @@ class SimBridge {
   void publish_sensors(const SensorsData& sensors);
 
   // Lock-step: waits until Actuators{tick} of this run arrives (true -> `out`), the timeout
-  // passes, or no flight node is alive any more. Older/other answers are discarded.
+  // passes, or no flight node is alive any more. Older/other answers are discarded. It first
+  // polls for up to poll_before_block (set_poll_before_block), yielding the CPU between polls.
   // `lost_grace` is how long to keep waiting with no live flight node before kFlightLost
   // (covers a flight node that is starting up).
   WaitResult wait_actuators(std::uint64_t tick, Millis timeout, ActuatorsData& out,
                             Millis lost_grace = Millis(0));
+  // A blocked thread whose CPU went idle takes tens of microseconds to wake on a virtual
+  // machine, twice per round trip; polling (sched_yield between polls: a thread that needs
+  // the CPU gets it) keeps the CPU awake for a short answer. Default 0: block at once.
+  void set_poll_before_block(std::chrono::microseconds span) { poll_before_block_ = span; }
   // Real time: the newest Actuators of this run received since the last call (true), if any.
   bool poll_actuators(ActuatorsData& out);
 
@@ -83,6 +89,9 @@ class SimBridge {
   int sensors_readers_seen_ = 0;
   std::atomic<bool> stop_{false};
   std::uint64_t discarded_ = 0;
+  std::chrono::microseconds poll_before_block_{0};
+  // Takes every waiting Actuators sample: true (-> out) once the answer to `tick` is found.
+  bool take_answer(std::uint64_t tick, ActuatorsData& out);
 };
 
 }  // namespace ves::dds

@@ -35,6 +35,19 @@ double wall_seconds(WallClock::time_point t0) {
   return std::chrono::duration<double>(WallClock::now() - t0).count();
 }
 
+// Median, 99th percentile and sum of a non-empty set of durations [s].
+struct Spread {
+  double median = 0, p99 = 0, total = 0;
+};
+Spread spread_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  Spread s;
+  s.median = v[v.size() / 2];
+  s.p99 = v[std::min(v.size() - 1, v.size() * 99 / 100)];
+  for (double x : v) s.total += x;
+  return s;
+}
+
 // Statistics of real-time pacing lateness (how late each tick started against the schedule).
 struct Lateness {
   std::vector<double> samples_s;
@@ -76,6 +89,8 @@ int run_string(const io::Options& opts) {
     cfg.node_name = "sim_node";
     bridge = std::make_unique<dds::SimBridge>(cfg);
     g_bridge_stop = &bridge->request_stop_flag();
+    bridge->set_poll_before_block(
+        std::chrono::microseconds(static_cast<long>(o.lockstep_poll * 1000.0)));
     if (g_stop.load()) bridge->stop();
     bridge->publish_limits(sim.limits());
     StatusData st;
@@ -100,8 +115,10 @@ int run_string(const io::Options& opts) {
   int exit_code = kExitOk;
   bool flight_was_lost = false;
   std::uint64_t ticks = 0, ticks_without_answer = 0;
-  std::vector<double> round_trip_s;  // lock-step: wall time waiting for Actuators{k}, k >= 1
-  double first_answer_s = -1;        // lock-step: wall time to the answer of tick 0
+  // Lock-step, ticks k >= 1: publish Sensors{k} -> Actuators{k} taken (round trip), and the
+  // part of it the sim spent blocked, after its overlapped work (the real cost of the exchange).
+  std::vector<double> round_trip_s, blocked_s;
+  double first_answer_s = -1;  // lock-step: wall time to the answer of tick 0
   ActuatorsData actuators;
 
   for (std::uint64_t k = 0;; ++k) {
@@ -130,24 +147,46 @@ int run_string(const io::Options& opts) {
     }
 
     const SensorsData sensors = sim.sensors(k);
+    const bool exchange_over_dds = bridge && !free_pacing;
+    const auto publish_start = WallClock::now();
+    if (exchange_over_dds) bridge->publish_sensors(sensors);
+
+    // While the flight node computes its answer: the work that does not depend on it, in the
+    // same order in every pacing mode (so free and lock-step runs stay bitwise identical).
+    sim.write_pending_record();
+    if (bridge && publish_scene && scene_interval > 0 &&
+        wall_seconds(wall0) - last_scene_wall >= scene_interval) {
+      bridge->publish_scene(sim.scene(k));
+      StatusData st;
+      st.node = "sim_node";
+      st.state = "running";
+      st.time_s = sim.time();
+      st.rate = sim.time() / std::max(1e-9, wall_seconds(wall0));
+      st.overruns = lateness.overruns;
+      bridge->publish_status(st);
+      last_scene_wall = wall_seconds(wall0);
+    }
+    progress.update(sim.time());
+
     if (local_algorithm) {
       sim.apply(local_algorithm->step(sensors));
-    } else if (bridge && !free_pacing) {
-      const auto publish_start = WallClock::now();
-      bridge->publish_sensors(sensors);
+    } else if (exchange_over_dds) {
       if (o.pacing == "lockstep") {
         // The first tick waits longer: the flight node may still be starting.
         const auto timeout =
             dds::Millis(static_cast<long>(o.flight_timeout * 1000 * (k == 0 ? 6 : 1)));
         const auto wait_for = flight_was_lost ? dds::Millis(200) : timeout;
+        const auto wait_start = WallClock::now();
         const auto res = bridge->wait_actuators(k, wait_for, actuators, wait_for);
         // Round trip of tick k (publish -> flight_node -> answer); tick 0 includes discovery.
         if (res == dds::SimBridge::WaitResult::kReceived) {
           const double rt = wall_seconds(publish_start);
           if (k == 0)
             first_answer_s = wall_seconds(wall0);
-          else
+          else {
             round_trip_s.push_back(rt);
+            blocked_s.push_back(wall_seconds(wait_start));
+          }
         }
         if (res == dds::SimBridge::WaitResult::kReceived) {
           if (flight_was_lost) {
@@ -193,20 +232,6 @@ int run_string(const io::Options& opts) {
     const double t_next = tmax >= 0 ? std::min(t_k + dt_tick, tmax) : t_k + dt_tick;
     if (t_next > sim.time()) sim.advance_to(t_next);
     ++ticks;
-
-    if (bridge && publish_scene && scene_interval > 0 &&
-        wall_seconds(wall0) - last_scene_wall >= scene_interval) {
-      bridge->publish_scene(sim.scene(k));
-      StatusData st;
-      st.node = "sim_node";
-      st.state = "running";
-      st.time_s = sim.time();
-      st.rate = sim.time() / std::max(1e-9, wall_seconds(wall0));
-      st.overruns = lateness.overruns;
-      bridge->publish_status(st);
-      last_scene_wall = wall_seconds(wall0);
-    }
-    progress.update(sim.time());
     if (tmax >= 0 && sim.time() >= tmax) break;
   }
 
@@ -231,25 +256,22 @@ int run_string(const io::Options& opts) {
     std::printf("  ticks without flight commands: %llu\n",
                 static_cast<unsigned long long>(ticks_without_answer));
   if (!round_trip_s.empty()) {
-    std::vector<double> r = round_trip_s;
-    std::sort(r.begin(), r.end());
-    double total = 0;
-    for (double x : r) total += x;
+    const Spread rt = spread_of(round_trip_s), blocked = spread_of(blocked_s);
     std::printf(
         "  lock-step      first answer after %.3f s; round trip per tick median %.3f ms, "
-        "p99 %.3f ms, total %.3f s over %zu ticks\n",
-        first_answer_s, 1e3 * r[r.size() / 2], 1e3 * r[std::min(r.size() - 1, r.size() * 99 / 100)],
-        total, r.size());
+        "p99 %.3f ms, total %.3f s over %zu ticks; blocked waiting (after the overlapped "
+        "work) median %.3f ms, p99 %.3f ms, total %.3f s\n",
+        first_answer_s, 1e3 * rt.median, 1e3 * rt.p99, rt.total, round_trip_s.size(),
+        1e3 * blocked.median, 1e3 * blocked.p99, blocked.total);
   }
   if (!lateness.samples_s.empty()) {
-    std::vector<double> s = lateness.samples_s;
-    std::sort(s.begin(), s.end());
+    const Spread late = spread_of(lateness.samples_s);
     // Drift: lateness of the last tick against the absolute schedule (no accumulation).
     std::printf(
         "  realtime pacing: lateness median %.3f ms, p99 %.3f ms, last tick (drift) "
         "%.3f ms, overruns %llu\n",
-        1e3 * s[s.size() / 2], 1e3 * s[std::min(s.size() - 1, s.size() * 99 / 100)],
-        1e3 * lateness.samples_s.back(), static_cast<unsigned long long>(lateness.overruns));
+        1e3 * late.median, 1e3 * late.p99, 1e3 * lateness.samples_s.back(),
+        static_cast<unsigned long long>(lateness.overruns));
   }
   return exit_code;
 }

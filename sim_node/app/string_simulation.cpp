@@ -285,6 +285,7 @@ SensorsData StringSimulation::sensors(std::uint64_t tick) {
 }
 
 int StringSimulation::apply(const ActuatorsData& a) {
+  write_pending_record();
   int clamped = 0;
   if (a.gun_set) {
     // The rig clamps to the gun limits with the same rules as the C API (Table 2 codes).
@@ -368,6 +369,7 @@ std::vector<EventData> StringSimulation::take_events() {
 }
 
 void StringSimulation::handle_key(const std::string& key, const std::string& source) {
+  write_pending_record();
   const io::UserRequestState before = requests_;
   const io::KeyBinding* b = io::apply_key(key, requests_);
   // The answer viewers wait for: kind key_handled / key_unhandled, text exactly the key.
@@ -437,7 +439,9 @@ void StringSimulation::apply_command_event(const io::Event& e) {
 
 bool StringSimulation::handle_due_events(double t_s) {
   bool go_on = true;
-  for (const io::Event& e : events_.pop_due(t_s)) {
+  const io::EventScript::Range due = events_.pop_due(t_s);
+  if (!due.empty()) write_pending_record();
+  for (const io::Event& e : due) {
     record_event("script", e.command_text(), e.where());
     switch (e.kind) {
       case io::EventKind::kKey:
@@ -530,6 +534,7 @@ void StringSimulation::write_record() {
 }
 
 void StringSimulation::advance_to(double t_end_s) {
+  write_pending_record();
   // Output records fall exactly on multiples of dt_output: the rig is advanced to each one.
   if (records_ == 0) write_record();
   while (true) {
@@ -539,9 +544,21 @@ void StringSimulation::advance_to(double t_end_s) {
     }
     const double target = std::min(t_end_s, next_output_s_);
     if (target > t) rig_->advance_to(target);
-    if (rig_->get_time() >= next_output_s_ * (1.0 - 1e-12)) write_record();
-    if (rig_->get_time() >= t_end_s) break;
+    const bool at_end = rig_->get_time() >= t_end_s;
+    if (rig_->get_time() >= next_output_s_ * (1.0 - 1e-12)) {
+      if (at_end)
+        record_pending_ = true;  // nothing changes the state before the caller writes it
+      else
+        write_record();
+    }
+    if (at_end) break;
   }
+}
+
+void StringSimulation::write_pending_record() {
+  if (!record_pending_) return;
+  record_pending_ = false;
+  write_record();
 }
 
 SceneData StringSimulation::scene(std::uint64_t tick) const {
@@ -589,6 +606,7 @@ SceneData StringSimulation::scene(std::uint64_t tick) const {
 }
 
 void StringSimulation::finish() {
+  write_pending_record();
   write_record();
   if (writer_) writer_->close();
 }

@@ -62,8 +62,12 @@ class StringSimulation {
   // OUTPUT.events.csv ("" without outputs): one line per event, flushed as it happens.
   const std::string& events_path() const { return events_path_; }
 
-  // Advances the rig to t_end [s], writing output records at every multiple of dt_output.
+  // Advances the rig to t_end [s], writing output records at every multiple of dt_output. A
+  // record due exactly at t_end is left pending: write_pending_record() writes it (the pacing
+  // loop does so while the flight node computes its answer), and so does every call below that
+  // can change the state, first, so a record always shows the state at its time.
   void advance_to(double t_end_s);
+  void write_pending_record();
 
   // Scene for viewers (positions relative to the spacecraft).
   SceneData scene(std::uint64_t tick) const;
@@ -105,6 +109,7 @@ class StringSimulation {
   std::mt19937_64 noise_rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
   std::size_t records_ = 0;
+  bool record_pending_ = false;  // a record is due at the current time (advance_to)
   int clamped_commands_ = 0;
 };
 

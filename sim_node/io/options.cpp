@@ -352,6 +352,11 @@ std::vector<OptionSpec> build_registry() {
                    "pacing=lockstep: wall time to wait for the flight node's commands of a "
                    "tick before applying flight_lost_policy (the first tick waits 6x longer)",
                    run, "> 0", positive()));
+  r.push_back(make("lockstep_poll", &S::lockstep_poll, "2", "ms",
+                   "pacing=lockstep: after publishing a tick's sensors, poll for the answer "
+                   "this long (yielding the CPU between polls) before blocking; saves the "
+                   "wake-up of an idle CPU on each round trip (0: block at once)",
+                   run, ">= 0", non_negative()));
   r.push_back(make("flight_lost_policy", &S::flight_lost_policy, "continue", "",
                    "pacing=lockstep, no answer within flight_timeout: continue (hold the last "
                    "commands, keep waiting a short time each tick, resume when a flight node "

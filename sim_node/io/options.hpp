@@ -122,6 +122,7 @@ struct SimOptions {
   std::string pacing;              // lockstep | realtime | free
   std::string algorithm;           // flight algorithm for pacing=free ("none": none)
   double flight_timeout{};         // [s] lock-step wait for the flight node per tick
+  double lockstep_poll{};          // [ms] lock-step: poll for the answer before blocking
   std::string flight_lost_policy;  // continue | stop
   double scene_rate{};             // [1/s] scene samples per wall second for viewers
   std::string publish_scene;       // auto (free: no, else yes) | true | false

@@ -5,7 +5,9 @@
 // one answer per tick, tick numbers, command contents (tests/system/echo_algorithm.c) and the
 // clamping from the limits. Fault modes: kill the flight node mid-run (the bridge must notice
 // through liveliness and time out cleanly) or kill the sim (flight_node must exit with code 3).
-// --bench prints the lock-step round-trip latency per tick. Exit code 0: every check passed.
+// --bench prints the lock-step round-trip latency per tick (--work-us N: N us of busy work
+// between ticks, as the physics would do; --poll-us N: poll N us before blocking). Exit code 0:
+// every check passed.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -44,6 +46,8 @@ struct Options {
   int kill_flight_at = -1;          // SIGKILL flight after this tick
   int kill_sim_at = -1;             // SIGKILL the sim (a child) after this tick
   bool bench = false;
+  int poll_us = 0;  // SimBridge::set_poll_before_block [us]
+  int work_us = 0;  // busy computation after each tick, standing in for the physics [us]
 };
 
 int failures = 0;
@@ -163,9 +167,21 @@ double percentile(std::vector<double> v, double p) {
   return v[std::min(i, v.size() - 1)];
 }
 
+// Computes (touching 4 MiB, like the physics does its state) for `span` of wall time: the
+// flight node then waits as long as behind a real sim, and the caches are as cold.
+void busy_work(std::chrono::microseconds span) {
+  static std::vector<double> state(1 << 19, 1.0);
+  const auto end = Clock::now() + span;
+  double acc = 0;
+  while (Clock::now() < end)
+    for (std::size_t i = 0; i < state.size(); i += 8) acc += (state[i] *= 1.0000001);
+  if (acc == 42.0) std::printf(" ");  // keeps the loop from being optimised away
+}
+
 // The lock-step sim loop. progress_fd >= 0: write each finished tick there (kill-sim mode).
 int run_sim(const Options& o, pid_t& flight_pid, int progress_fd) {
   SimBridge bridge(o.dds);
+  bridge.set_poll_before_block(std::chrono::microseconds(o.poll_us));
   const auto limits = make_limits(o.nw);
   bridge.publish_limits(limits);
   std::printf("fake_sim: waiting for flight_node on domain %d (partition '%s') ...\n",
@@ -235,6 +251,7 @@ int run_sim(const Options& o, pid_t& flight_pid, int progress_fd) {
       ::waitpid(flight_pid, nullptr, 0);
       flight_pid = -1;
     }
+    if (o.work_us > 0) busy_work(std::chrono::microseconds(o.work_us));
     if (progress_fd >= 0) {
       const int tick = k;
       if (::write(progress_fd, &tick, sizeof tick) != static_cast<ssize_t>(sizeof tick)) return 1;
@@ -328,6 +345,10 @@ int main(int argc, char** argv) {
       o.kill_sim_at = std::atoi(next().c_str());
     else if (a == "--bench")
       o.bench = true;
+    else if (a == "--poll-us")
+      o.poll_us = std::atoi(next().c_str());
+    else if (a == "--work-us")
+      o.work_us = std::atoi(next().c_str());
     else if (a == "--") {
       for (++i; i < argc; ++i) o.flight.emplace_back(argv[i]);
     } else {
