@@ -132,7 +132,8 @@ Options parse(int argc, char** argv, bool& done) {
 }
 
 std::atomic<bool>* g_stop = nullptr;
-extern "C" void on_signal(int) {
+// SIGINT/SIGTERM: end the run cleanly (internal linkage: no symbol can clash with a plugin's).
+static void ves_on_stop_signal(int) {
   if (g_stop != nullptr) g_stop->store(true);
 }
 
@@ -319,8 +320,8 @@ int main(int argc, char** argv) {
     auto algorithm = ves::flight::find_algorithm(options.algorithm);
     FlightNode node(options, std::move(algorithm));
     g_stop = &node.stop_flag();
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
+    std::signal(SIGINT, ves_on_stop_signal);
+    std::signal(SIGTERM, ves_on_stop_signal);
     const int code = node.run();
     g_stop = nullptr;
     return code;

@@ -22,12 +22,24 @@ double seconds_since(WallClock::time_point t0) {
 
 // sim_node options a Lua run takes (the rest go to lua::parse_run_options): pacing and DDS,
 // and the solar wind that vesGetSolarWind samples.
-const char* const kSessionOptionNames[] = {
-    "pacing",    "speed",     "publish_scene", "scene_rate",
-    "domain_id", "partition", "dds_profile",   "realsw",
-    "yyyymmdd",  "hhmm",      "nSW",           "vSW",
-    "r_AU",      "SWangle",   "omni_dir",      "fill_missing_years",
-    "seed"};
+const char* const kSessionOptionNames[] = {"pacing",
+                                           "speed",
+                                           "publish_scene",
+                                           "scene_rate",
+                                           "domain_id",
+                                           "partition",
+                                           "dds_profile",
+                                           "qos_file",
+                                           "realsw",
+                                           "yyyymmdd",
+                                           "hhmm",
+                                           "nSW",
+                                           "vSW",
+                                           "r_AU",
+                                           "SWangle",
+                                           "omni_dir",
+                                           "fill_missing_years",
+                                           "seed"};
 
 bool is_session_option(const std::string& name) {
   for (const char* n : kSessionOptionNames)
@@ -48,6 +60,7 @@ class LuaSession {
       cfg.domain_id = o_.domain_id;
       cfg.partition = o_.partition;
       cfg.profile = o_.dds_profile;
+      cfg.qos_file = o_.qos_file;
       cfg.node_name = "sim_node";
       bridge_ = std::make_unique<dds::SimBridge>(cfg);
       StatusData st;
@@ -208,6 +221,7 @@ LuaSessionOptions split_session_options(int argc, char** argv, std::vector<std::
   o.domain_id = checked.get<int>("domain_id");
   o.partition = checked.get<std::string>("partition");
   o.dds_profile = checked.get<std::string>("dds_profile");
+  o.qos_file = checked.get<std::string>("qos_file");
   // vesGetSolarWind: the constant nominal wind unless --realsw true (OMNI data) is given.
   o.solar_wind.realsw = checked.is_default("realsw") ? false : checked.get<bool>("realsw");
   o.solar_wind.yyyymmdd = checked.get<int>("yyyymmdd");
@@ -239,7 +253,8 @@ std::string lua_session_usage() {
          "  --publish_scene auto|true|false   Scene for viewer_node, keys from viewers\n"
          "                          (auto: with realtime pacing only)\n"
          "  --scene_rate R          Scene samples per wall second (default 10)\n"
-         "  --domain_id N  --partition P  --dds_profile X   the DDS domain of the run\n";
+         "  --domain_id N  --partition P  --dds_profile X  --qos_file F   the DDS domain of\n"
+         "                          the run\n";
 }
 
 SceneData lua_model_scene(lua::ModelRunner& runner) {

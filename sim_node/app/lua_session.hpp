@@ -37,6 +37,7 @@ struct LuaSessionOptions {
   int domain_id = 0;
   std::string partition = "vesvision";
   std::string dds_profile = "ves_local";
+  std::string qos_file;  // "" -> the built-in idl/vesvision_qos.xml
   // The solar wind vesGetSolarWind samples: constant nSW, vSW by default; --realsw true for
   // OMNI data (then yyyymmdd, hhmm, omni_dir apply as for the string engine).
   SolarWindOptions solar_wind = [] {

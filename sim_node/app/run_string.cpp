@@ -54,6 +54,27 @@ struct Lateness {
   std::uint64_t overruns = 0;  // ticks that started more than one tick late
 };
 
+// How long a lock-step tick still waits once no flight node is alive (liveliness lost).
+constexpr dds::Millis kLostGrace(1500);
+
+// Lock-step tick 0: the flight node may still be starting. flight_wait_first < 0: wait until
+// one answers (a reminder every 10 s), else at most flight_wait_first seconds.
+dds::SimBridge::WaitResult wait_first_answer(dds::SimBridge& bridge, const io::SimOptions& o,
+                                             ActuatorsData& out) {
+  if (o.flight_wait_first >= 0) {
+    const dds::Millis limit(static_cast<long>(o.flight_wait_first * 1000));
+    return bridge.wait_actuators(0, limit, out, limit);
+  }
+  const dds::Millis slice(10000);
+  for (int waited_s = 10;; waited_s += 10) {
+    const auto res = bridge.wait_actuators(0, slice, out, slice);
+    if (res == dds::SimBridge::WaitResult::kReceived || res == dds::SimBridge::WaitResult::kStopped)
+      return res;
+    std::cout << "sim_node: still waiting for flight_node on domain " << o.domain_id
+              << ", partition '" << o.partition << "' (" << waited_s << " s)" << std::endl;
+  }
+}
+
 }  // namespace
 
 int run_string(const io::Options& opts) {
@@ -86,6 +107,7 @@ int run_string(const io::Options& opts) {
     cfg.domain_id = o.domain_id;
     cfg.partition = o.partition;
     cfg.profile = o.dds_profile;
+    cfg.qos_file = o.qos_file;
     cfg.node_name = "sim_node";
     bridge = std::make_unique<dds::SimBridge>(cfg);
     g_bridge_stop = &bridge->request_stop_flag();
@@ -172,23 +194,27 @@ int run_string(const io::Options& opts) {
       sim.apply(local_algorithm->step(sensors));
     } else if (exchange_over_dds) {
       if (o.pacing == "lockstep") {
-        // The first tick waits longer: the flight node may still be starting.
-        const auto timeout =
-            dds::Millis(static_cast<long>(o.flight_timeout * 1000 * (k == 0 ? 6 : 1)));
-        const auto wait_for = flight_was_lost ? dds::Millis(200) : timeout;
         const auto wait_start = WallClock::now();
-        const auto res = bridge->wait_actuators(k, wait_for, actuators, wait_for);
-        // Round trip of tick k (publish -> flight_node -> answer); tick 0 includes discovery.
+        dds::SimBridge::WaitResult res;
+        if (k == 0) {
+          res = wait_first_answer(*bridge, o, actuators);
+        } else {
+          // A live flight node gets flight_timeout per tick; once liveliness says none is
+          // alive, only kLostGrace (a killed flight node is noticed in ~1 s + kLostGrace).
+          const auto timeout = flight_was_lost
+                                   ? dds::Millis(200)
+                                   : dds::Millis(static_cast<long>(o.flight_timeout * 1000));
+          res = bridge->wait_actuators(k, timeout, actuators, std::min(timeout, kLostGrace));
+        }
+        const auto waited = dds::Millis(static_cast<long>(1000 * wall_seconds(wait_start)));
         if (res == dds::SimBridge::WaitResult::kReceived) {
-          const double rt = wall_seconds(publish_start);
-          if (k == 0)
+          // Round trip of tick k (publish -> flight_node -> answer); tick 0 includes discovery.
+          if (k == 0) {
             first_answer_s = wall_seconds(wall0);
-          else {
-            round_trip_s.push_back(rt);
+          } else {
+            round_trip_s.push_back(wall_seconds(publish_start));
             blocked_s.push_back(wall_seconds(wait_start));
           }
-        }
-        if (res == dds::SimBridge::WaitResult::kReceived) {
           if (flight_was_lost) {
             std::cout << "sim_node: flight node answered again at t = " << t_k << " s\n";
             sim.note_event("flight_back",
@@ -204,11 +230,11 @@ int run_string(const io::Options& opts) {
           if (!flight_was_lost) {
             sim.note_event("flight_lost",
                            "no commands for tick " + std::to_string(k) + " within " +
-                               std::to_string(wait_for.count()) + " ms; policy " +
+                               std::to_string(waited.count()) + " ms; policy " +
                                o.flight_lost_policy,
                            "sim_node");
             std::cerr << "sim_node: no commands from the flight node for tick " << k
-                      << " (t = " << t_k << " s) within " << wait_for.count() << " ms"
+                      << " (t = " << t_k << " s) within " << waited.count() << " ms"
                       << (res == dds::SimBridge::WaitResult::kFlightLost ? " (flight node lost)"
                                                                          : "")
                       << "; policy: " << o.flight_lost_policy << "\n";

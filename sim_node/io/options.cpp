@@ -352,6 +352,10 @@ std::vector<OptionSpec> build_registry() {
                    "pacing=lockstep: wall time to wait for the flight node's commands of a "
                    "tick before applying flight_lost_policy (the first tick waits 6x longer)",
                    run, "> 0", positive()));
+  r.push_back(make("flight_wait_first", &S::flight_wait_first, "-1", "s",
+                   "pacing=lockstep: wall time to wait for a flight node's first answer (tick "
+                   "0) before applying flight_lost_policy; < 0: wait until one answers",
+                   run));
   r.push_back(make("lockstep_poll", &S::lockstep_poll, "2", "ms",
                    "pacing=lockstep: after publishing a tick's sensors, poll for the answer "
                    "this long (yielding the CPU between polls) before blocking; saves the "
@@ -381,6 +385,11 @@ std::vector<OptionSpec> build_registry() {
                    "DDS participant profile of idl/vesvision_qos.xml: ves_local (shared memory "
                    "+ loopback), ves_shm, ves_udp (flight node on another host)",
                    run, "not empty", non_empty()));
+  r.push_back(make("qos_file", &S::qos_file, "", "",
+                   "DDS QoS XML file with the participant profiles (a copy of "
+                   "idl/vesvision_qos.xml, e.g. with the other host in ves_udp's "
+                   "initialPeersList); empty: the built-in profiles",
+                   run));
   r.push_back(make("speed", &S::speed, "1.0", "1",
                    "Simulated seconds per wall second with pacing=realtime", run, "> 0",
                    positive()));

@@ -122,6 +122,7 @@ struct SimOptions {
   std::string pacing;              // lockstep | realtime | free
   std::string algorithm;           // flight algorithm for pacing=free ("none": none)
   double flight_timeout{};         // [s] lock-step wait for the flight node per tick
+  double flight_wait_first{};      // [s] lock-step wait for the first answer (< 0: forever)
   double lockstep_poll{};          // [ms] lock-step: poll for the answer before blocking
   std::string flight_lost_policy;  // continue | stop
   double scene_rate{};             // [1/s] scene samples per wall second for viewers
@@ -129,6 +130,7 @@ struct SimOptions {
   double sensor_noise{};           // [1] relative noise on the virtual sensors
   std::string partition;           // DDS partition of the run
   std::string dds_profile;         // DDS participant profile
+  std::string qos_file;            // DDS QoS XML file ("" -> the built-in idl/vesvision_qos.xml)
   double speed{};                  // [1] simulated seconds per wall second with realtime pacing
   int domain_id{};                 // DDS domain id
   std::int64_t seed{};             // random generator seed (sensor noise, gap filling)
