@@ -1,7 +1,9 @@
 // See timeseries_writer.hpp and docs/output_files.md.
 #include "io/timeseries_writer.hpp"
 
+#include <fcntl.h>
 #include <netcdf.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
@@ -22,6 +24,10 @@ namespace ves::io {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// Buffered CSV records are written out before a record that would take them beyond this size,
+// so that memory stays bounded for a large flush_every (stdio's buffer did the same, but it
+// split records; this buffer only ever holds whole records).
+constexpr std::size_t kCsvBufferBytes = std::size_t{1} << 16;
 
 bool is_identifier(const std::string& s) {
   if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
@@ -116,8 +122,8 @@ TimeSeriesWriter::TimeSeriesWriter(TimeSeriesOptions options, std::vector<TimeSe
   try {
     if (options_.format != OutputFormat::kCsv) open_netcdf();
   } catch (...) {
-    if (csv_) std::fclose(csv_);
-    csv_ = nullptr;
+    if (csv_fd_ >= 0) ::close(csv_fd_);
+    csv_fd_ = -1;
     throw;
   }
 }
@@ -141,8 +147,8 @@ std::string TimeSeriesWriter::netcdf_path() const {
 
 void TimeSeriesWriter::open_csv() {
   const std::string path = csv_path();
-  csv_ = std::fopen(path.c_str(), "w");
-  if (!csv_) {
+  csv_fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (csv_fd_ < 0) {
     throw std::runtime_error("TimeSeriesWriter: cannot create '" + path +
                              "': " + std::strerror(errno));
   }
@@ -157,10 +163,34 @@ void TimeSeriesWriter::open_csv() {
     }
   }
   header += "\n";
-  if (std::fwrite(header.data(), 1, header.size(), csv_) != header.size() ||
-      std::fflush(csv_) != 0) {
-    throw std::runtime_error("TimeSeriesWriter: writing '" + path + "': " + std::strerror(errno));
+  csv_pending_ = std::move(header);
+  try {
+    write_csv_pending();
+  } catch (...) {
+    ::close(csv_fd_);
+    csv_fd_ = -1;
+    throw;
   }
+}
+
+void TimeSeriesWriter::write_csv_pending() {
+  const char* p = csv_pending_.data();
+  std::size_t left = csv_pending_.size();
+  // One write(2) normally takes it all (a regular file); the loop only covers a short write
+  // (disk full, or a signal) and EINTR.
+  while (left > 0) {
+    ++csv_write_calls_;
+    const ssize_t n = ::write(csv_fd_, p, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const std::string reason = n < 0 ? std::strerror(errno) : "nothing written";
+      csv_pending_.clear();
+      throw std::runtime_error("TimeSeriesWriter: writing '" + csv_path() + "': " + reason);
+    }
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  csv_pending_.clear();
 }
 
 void TimeSeriesWriter::open_netcdf() {
@@ -277,7 +307,7 @@ void TimeSeriesWriter::write_record(double time_s) {
                                 " s must be finite and after the previous record (" +
                                 std::to_string(last_time_) + " s)");
   }
-  if (csv_) {
+  if (csv_fd_ >= 0) {
     csv_line_.clear();
     append_number(csv_line_, time_s);
     for (double v : staged_) {
@@ -285,11 +315,12 @@ void TimeSeriesWriter::write_record(double time_s) {
       append_number(csv_line_, v);
     }
     csv_line_ += '\n';
-    // One fwrite per record: a reader sees whole lines (a partial last line only if the process
-    // dies inside the write system call).
-    if (std::fwrite(csv_line_.data(), 1, csv_line_.size(), csv_) != csv_line_.size()) {
-      throw std::runtime_error(who + "writing '" + csv_path() + "': " + std::strerror(errno));
+    // Whole records only: the buffered ones go out before this one would overflow the buffer,
+    // the rest at the flush (one write(2) each time; a reader never sees part of a line).
+    if (!csv_pending_.empty() && csv_pending_.size() + csv_line_.size() > kCsvBufferBytes) {
+      write_csv_pending();
     }
+    csv_pending_ += csv_line_;
   }
   if (ncid_ >= 0) {
     const std::string path = netcdf_path();
@@ -311,10 +342,7 @@ void TimeSeriesWriter::write_record(double time_s) {
 
 void TimeSeriesWriter::flush() {
   if (closed_) return;
-  if (csv_ && std::fflush(csv_) != 0) {
-    throw std::runtime_error("TimeSeriesWriter::flush: '" + csv_path() +
-                             "': " + std::strerror(errno));
-  }
+  if (csv_fd_ >= 0 && !csv_pending_.empty()) write_csv_pending();
   if (ncid_ >= 0) check_netcdf(nc_sync(ncid_), "nc_sync", netcdf_path());
 }
 
@@ -322,9 +350,16 @@ void TimeSeriesWriter::close() {
   if (closed_) return;
   closed_ = true;
   std::string error;
-  if (csv_) {
-    if (std::fclose(csv_) != 0) error = "closing '" + csv_path() + "': " + std::strerror(errno);
-    csv_ = nullptr;
+  if (csv_fd_ >= 0) {
+    try {
+      if (!csv_pending_.empty()) write_csv_pending();
+    } catch (const std::runtime_error& e) {
+      error = e.what();
+    }
+    if (::close(csv_fd_) != 0 && error.empty()) {
+      error = "closing '" + csv_path() + "': " + std::strerror(errno);
+    }
+    csv_fd_ = -1;
   }
   if (ncid_ >= 0) {
     const int status = nc_close(ncid_);

@@ -10,9 +10,12 @@
 //   "tether") has its own integer coordinate variable 0..n-1; every variable has long_name and
 //   units; a value not set is the _FillValue NaN.
 // - Both files are written in place under their final names (no temporary name), and flushed
-//   (fflush / nc_sync) every `flush_every` records, so a run that is killed leaves files readable
-//   up to the last flushed record (in netCDF, a record being written when the process died may
-//   be present with some values at the fill value NaN), and a user can watch the CSV grow. A
+//   (CSV write(2) / nc_sync) every `flush_every` records, so a run that is killed leaves files
+//   readable up to the last flushed record (in netCDF, a record being written when the process
+//   died may be present with some values at the fill value NaN), and a user can watch the CSV
+//   grow. CSV records are buffered by the writer (not stdio) and reach the file only as whole
+//   records, each inside one write(2), however long a record is: the file never ends inside a
+//   line between calls (a partial last line only if the process dies inside write(2)). A
 //   netCDF-4 file that is open for writing is locked by HDF5: read it live with
 //   HDF5_USE_FILE_LOCKING=FALSE. An existing file of the same name is replaced when the writer
 //   opens.
@@ -20,7 +23,6 @@
 #pragma once
 
 #include <cstddef>
-#include <cstdio>
 #include <string>
 #include <utility>
 #include <vector>
@@ -76,6 +78,8 @@ class TimeSeriesWriter {
   void close();
 
   std::size_t records_written() const { return records_; }
+  // write(2) calls on the CSV file so far, header included (tests: a record takes one call).
+  std::size_t csv_write_calls() const { return csv_write_calls_; }
   const std::vector<TimeSeriesColumn>& columns() const { return columns_; }
   std::string csv_path() const;     // "" if no CSV
   std::string netcdf_path() const;  // "" if no netCDF
@@ -83,6 +87,9 @@ class TimeSeriesWriter {
  private:
   void open_csv();
   void open_netcdf();
+  // Hands csv_pending_ (whole records) to the kernel in one write(2) and empties it; throws
+  // std::runtime_error naming the file on an error.
+  void write_csv_pending();
 
   TimeSeriesOptions options_;
   std::vector<TimeSeriesColumn> columns_;
@@ -91,8 +98,10 @@ class TimeSeriesWriter {
   std::vector<int> varids_;           // netCDF variable of each column
   int time_varid_ = -1;
   int ncid_ = -1;
-  std::FILE* csv_ = nullptr;
-  std::string csv_line_;  // reused buffer for one CSV record
+  int csv_fd_ = -1;          // CSV file descriptor, -1: no CSV (or closed)
+  std::string csv_line_;     // reused buffer for one CSV record
+  std::string csv_pending_;  // whole records not yet written (at most flush_every - 1 or so)
+  std::size_t csv_write_calls_ = 0;
   std::size_t records_ = 0;
   double last_time_ = 0.0;
   bool closed_ = false;

@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -309,6 +310,87 @@ TEST(TimeSeriesWriter, KilledMidRunLeavesReadablePrefix) {
   EXPECT_GE(csv_records, 30u);
   // Each file is flushed after every record: they differ by at most the record in progress.
   EXPECT_LE(csv_records > nc_records ? csv_records - nc_records : nc_records - csv_records, 1u);
+  remove_outputs(base);
+}
+
+// Reads a whole file as text.
+std::string file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A record of 100 columns x 70 values (~130 kB, far beyond stdio's 4 KiB buffer) reaches the CSV
+// whole, in one write(2): after every write_record the file ends with a newline and holds as
+// many records as write calls were made (header apart), and the flush writes the rest.
+TEST(TimeSeriesWriter, LongRecordsReachTheCsvWholeInOneWrite) {
+  const std::string base = temp_base("long");
+  remove_outputs(base);
+  constexpr std::size_t kColumns = 100, kValues = 70, kRecords = 7;
+  std::vector<TimeSeriesColumn> columns;
+  for (std::size_t c = 0; c < kColumns; ++c) {
+    columns.push_back({"v" + std::to_string(c), "N", "a vector column", kValues, "tether"});
+  }
+  TimeSeriesWriter w({base, OutputFormat::kCsv, 3, "", {}}, columns);
+  EXPECT_EQ(w.csv_write_calls(), 1u);  // the header
+  const std::size_t header_bytes = file_text(base + ".csv").size();
+  std::vector<double> values(kValues);
+  std::size_t record_bytes = 0;
+  for (std::size_t r = 0; r < kRecords; ++r) {
+    for (std::size_t c = 0; c < kColumns; ++c) {
+      for (std::size_t i = 0; i < kValues; ++i) values[i] = value_of(r, c, i);
+      w.set(c, values);
+    }
+    w.write_record(static_cast<double>(r) + 0.5);
+    const std::string text = file_text(base + ".csv");
+    ASSERT_FALSE(text.empty());
+    EXPECT_EQ(text.back(), '\n') << "record " << r << ": the file ends inside a line";
+    const auto lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+    EXPECT_EQ(lines - 1, w.csv_write_calls() - 1) << "record " << r << ": not one write each";
+    // The second record does not fit the buffer with the first: the first goes out alone.
+    if (r == 1) record_bytes = text.size() - header_bytes;
+  }
+  EXPECT_GT(record_bytes, 100000u);
+  w.flush();
+  EXPECT_EQ(w.csv_write_calls(), 1 + kRecords);
+  w.close();
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  read_csv(base + ".csv", header, rows);
+  ASSERT_EQ(header.size(), 1 + kColumns * kValues);
+  ASSERT_EQ(rows.size(), kRecords);
+  for (std::size_t r = 0; r < kRecords; ++r) {
+    ASSERT_EQ(rows[r].size(), header.size());
+    EXPECT_EQ(rows[r][1 + 37 * kValues + 11], value_of(r, 37, 11));
+    EXPECT_EQ(rows[r].back(), value_of(r, kColumns - 1, kValues - 1));
+  }
+  remove_outputs(base);
+}
+
+// flush_every keeps its meaning: short records wait in the writer until the flush is due, then
+// all of them go out in one write(2); nothing of them is in the file before.
+TEST(TimeSeriesWriter, ShortRecordsWaitForTheFlush) {
+  const std::string base = temp_base("flush_every");
+  remove_outputs(base);
+  TimeSeriesWriter w({base, OutputFormat::kCsv, 3, "", {}}, sample_columns(2));
+  const std::string header = file_text(base + ".csv");
+  EXPECT_EQ(header.back(), '\n');
+  write_records(w, 2, 2);
+  EXPECT_EQ(file_text(base + ".csv"), header);
+  EXPECT_EQ(w.csv_write_calls(), 1u);
+  w.set(0, value_of(2, 0, 0));
+  w.write_record(20.1);  // the third record: the flush is due
+  EXPECT_EQ(w.csv_write_calls(), 2u);
+  const std::string text = file_text(base + ".csv");
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 4);
+  EXPECT_EQ(text.back(), '\n');
+  w.set(0, 1.0);
+  w.write_record(30.1);
+  w.close();  // closing writes the rest
+  EXPECT_EQ(w.csv_write_calls(), 3u);
+  const std::string closed = file_text(base + ".csv");
+  EXPECT_EQ(std::count(closed.begin(), closed.end(), '\n'), 5);
   remove_outputs(base);
 }
 

@@ -11,6 +11,7 @@ target_compile_options(ves_test_echo_algorithm PRIVATE -std=c99 -Wall -Wextra -p
 target_link_libraries(ves_test_echo_algorithm PRIVATE m)
 
 set(flight $<TARGET_FILE:flight_node> --quiet --algorithm $<TARGET_FILE:ves_test_echo_algorithm>)
+set(ves_system_domains 181 182 183 184 185 186)  # the fake_sim tests below (checked at the end)
 add_test(NAME system_lockstep_sim_first
          COMMAND fake_sim --domain 181 --ticks 300 --flight-after-ms 1000 -- ${flight})
 add_test(NAME system_lockstep_flight_first
@@ -27,18 +28,35 @@ add_test(NAME system_lockstep_spin_control_shm
 add_test(NAME system_lockstep_spin_control_plugin
          COMMAND fake_sim --domain 186 --ticks 500 --nw 8 --check inprocess:spin_control --
                  $<TARGET_FILE:flight_node> --quiet --algorithm $<TARGET_FILE:ves_algo_spin_control>)
-add_test(NAME system_flight_node_usage COMMAND flight_node --domain 999)
-set_tests_properties(system_flight_node_usage PROPERTIES WILL_FAIL TRUE)
+# A bad option is a usage error: exit code 2 (not a crash, not another error) and a message
+# naming the option and the bad value.
+add_test(NAME system_flight_node_usage
+         COMMAND sh -c [=[
+out=$("$0" --domain 999 2>&1); rc=$?
+printf '%s\n' "$out"
+[ "$rc" -eq 2 ] || { echo "FAIL: exit code $rc, expected 2 (usage error)"; exit 1; }
+printf '%s\n' "$out" | grep -q "option --domain: 999 is not an integer in 0..232" ||
+  { echo "FAIL: no usage message naming --domain 999"; exit 1; }]=]
+                 $<TARGET_FILE:flight_node>)
 set_tests_properties(system_lockstep_sim_first system_lockstep_flight_first system_flight_killed
                      system_sim_killed system_lockstep_spin_control_shm
                      system_lockstep_spin_control_plugin system_flight_node_usage
                      PROPERTIES LABELS system TIMEOUT 120)
 
 
-# sim_node + flight_node as real processes (sim_node_system.sh; one domain id per scenario).
+# sim_node + flight_node as real processes (sim_node_system.sh; one domain id per scenario,
+# 191..200).
 add_executable(scene_probe scene_probe.cpp)
 target_link_libraries(scene_probe PRIVATE ves_dds)
 ves_target_warnings(scene_probe)
+# Echoes the user requests and tether0_cut into a potentiometer setting (the cut_tether scenario
+# reads back over DDS what the flight node saw).
+add_library(ves_test_request_echo_algorithm MODULE request_echo_algorithm.c)
+target_include_directories(ves_test_request_echo_algorithm PRIVATE
+                           ${PROJECT_SOURCE_DIR}/flight_node/include)
+target_compile_options(ves_test_request_echo_algorithm PRIVATE -std=c99 -Wall -Wextra -pedantic
+                       -Werror)
+add_dependencies(scene_probe ves_test_request_echo_algorithm)
 
 set(ves_sim_node_scenarios determinism flight_first sim_first flight_killed_continue
                            flight_killed_stop sim_killed sim_killed_wait cut_tether scene
@@ -48,25 +66,37 @@ foreach(scenario ${ves_sim_node_scenarios})
   add_test(NAME system_sim_node_${scenario}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim_node_system.sh ${scenario}
                    $<TARGET_FILE:sim_node> $<TARGET_FILE:flight_node> ${ves_sim_node_domain}
-                   $<TARGET_FILE:scene_probe>)
+                   $<TARGET_FILE:scene_probe> $<TARGET_FILE:ves_test_request_echo_algorithm>)
   set_tests_properties(system_sim_node_${scenario} PROPERTIES LABELS system TIMEOUT 120)
+  list(APPEND ves_system_domains ${ves_sim_node_domain})
   math(EXPR ves_sim_node_domain "${ves_sim_node_domain} + 1")
 endforeach()
 
 # Bodies-engine Lua models under sim_node's pacing with Scene and keys for viewers
-# (lua_session_system.sh, sim_node/app/lua_session.hpp); domain ids 200..203.
+# (lua_session_system.sh, sim_node/app/lua_session.hpp); domain ids 201..204.
 add_executable(lua_scene_probe lua_scene_probe.cpp)
 target_link_libraries(lua_scene_probe PRIVATE ves_dds)
 ves_target_warnings(lua_scene_probe)
-set(ves_lua_session_domain 200)
+set(ves_lua_session_domain 201)
 foreach(scenario scene_keys realtime free_scene lockstep)
   add_test(NAME system_lua_session_${scenario}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lua_session_system.sh ${scenario}
                    $<TARGET_FILE:sim_node> $<TARGET_FILE:lua_scene_probe>
                    ${ves_lua_session_domain})
   set_tests_properties(system_lua_session_${scenario} PROPERTIES LABELS system TIMEOUT 120)
+  list(APPEND ves_system_domains ${ves_lua_session_domain})
   math(EXPR ves_lua_session_domain "${ves_lua_session_domain} + 1")
 endforeach()
+
+# Every DDS test has its own domain id (ctest -j runs them side by side): a scenario added to
+# a list above must not run into the next block. (tests/viewer_node uses 211..219.)
+set(ves_system_domains_unique ${ves_system_domains})
+list(REMOVE_DUPLICATES ves_system_domains_unique)
+list(LENGTH ves_system_domains ves_n_domains)
+list(LENGTH ves_system_domains_unique ves_n_unique_domains)
+if(NOT ves_n_domains EQUAL ves_n_unique_domains)
+  message(FATAL_ERROR "tests/system: DDS domain ids used twice: ${ves_system_domains}")
+endif()
 
 # Lua models sample the solar wind of the sim_node options: r_AU = 2 quarters the density,
 # SWangle = 90 deg turns the flow to +y; realsw=true without data stops with the download hint.

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # System tests of sim_node with real processes (issue 6): sim_node + flight_node over DDS.
-#   sim_node_system.sh SCENARIO SIM_NODE FLIGHT_NODE DOMAIN
+#   sim_node_system.sh SCENARIO SIM_NODE FLIGHT_NODE DOMAIN SCENE_PROBE REQUEST_ECHO_ALGORITHM
 # Scenarios:
 #   determinism      lock-step over DDS (flight_node a separate process) gives time-series CSV
 #                    files byte-identical to a free run with the algorithm in-process
@@ -9,12 +9,15 @@
 #   flight_killed_continue  flight_node SIGKILLed mid-run, policy continue: sim_node holds the
 #                    last commands, a new flight_node takes over (resume), the run finishes
 #   flight_killed_stop      same with policy stop: exit code 3, outputs complete and readable
-#   sim_killed       sim_node SIGKILLed: flight_node --on-sim-lost exit says so and exits 3;
-#                    --on-sim-lost wait keeps waiting and runs the next sim_node to the end; the
-#                    killed run's CSV and events file are readable
+#   sim_killed       sim_node (CSV and netCDF output) SIGKILLed: flight_node --on-sim-lost exit
+#                    says so and exits 3; the killed run's CSV has whole lines only, its netCDF
+#                    file opens (ncdump -h) and its events file is readable
 #   sim_killed_wait  --on-sim-lost wait: flight_node survives a killed sim_node and runs the next
-#   cut_tether       event script: tether 0 cut at 1200 s, request and commands; events file and
-#                    the flight algorithm's view (tether0_cut) checked
+#   cut_tether       event script: tether 0 cut at 1200 s, requests, a key and commands, each run
+#                    lock-step over DDS and free in-process with the same algorithm (CSV files
+#                    byte-identical): spin_control (the rig's response, the events file, the
+#                    algorithm leaves the cut tether alone) and REQUEST_ECHO_ALGORITHM
+#                    (request_echo_algorithm.c: what it saw of tether0_cut and the requests)
 # Each scenario uses its own domain id and a partition made of the scenario and this pid.
 set -u
 scenario=$1
@@ -31,11 +34,14 @@ rig=(--realsw=false --Nw 6 --Np 8 --L0init 2000 --reel_stored_init 1000 --dt_out
 dds_sim=(--domain_id "$domain" --partition "$partition")
 dds_flight=(--domain "$domain" --partition "$partition" --quiet)
 
-# csv_ok FILE: a header and complete records only (every line has the header's field count).
+# csv_ok FILE: a header and complete records only (every line has the header's field count,
+# and the file ends with a newline: no partial last line).
 csv_ok() {
   python3 - "$1" <<'EOF' || fail "$1 is not a complete CSV file"
 import csv, sys
-rows = list(csv.reader(open(sys.argv[1], newline="")))
+text = open(sys.argv[1], newline="").read()
+assert text.endswith("\n"), "the last line is incomplete: " + repr(text[-80:])
+rows = list(csv.reader(text.splitlines()))
 assert len(rows) >= 2, "no records"
 n = len(rows[0])
 bad = [i for i, r in enumerate(rows) if len(r) != n]
@@ -65,7 +71,7 @@ wait_for_line() {
   done
   return 1
 }
-start_flight() {  # start_flight LOG [extra options]: sets $flight_pid
+start_flight() {  # start_flight LOG [extra options, e.g. --algorithm A]: sets $flight_pid
   local log=$1
   shift
   "$flight" "${dds_flight[@]}" --algorithm spin_control "$@" >"$log" 2>&1 &
@@ -178,8 +184,10 @@ PY
     fi
     ;;
   sim_killed)
+    command -v ncdump >/dev/null || fail "ncdump not found (package netcdf-bin, scripts/install-deps)"
     start_flight "$work/flight_exit.log" --on-sim-lost exit
-    start_sim "$work/sim1.log" --tmax 36000 --dt_flightalgo 1 --output "$work/killed"
+    start_sim "$work/sim1.log" --tmax 36000 --dt_flightalgo 1 --output "$work/killed" \
+      --output_format both
     sleep 2.5
     kill -0 "$sim_pid" 2>/dev/null || fail "the run ended before the kill"
     kill -9 "$sim_pid"
@@ -191,7 +199,15 @@ PY
     csv_ok "$work/killed.csv"
     python3 -c "import csv,sys; r=list(csv.reader(open(sys.argv[1]))); assert r[0]==['time_s','kind','text','source']" \
       "$work/killed.events.csv" || fail "events file unreadable after the kill"
-    echo "sim_killed: flight_node said so and exited 3; outputs readable"
+    # The netCDF file (nc_sync after every record) opens after the kill and has records.
+    ncdump -h "$work/killed.nc" >"$work/ncdump.txt" 2>&1 ||
+      fail "ncdump -h cannot open the killed run's netCDF file: $(head -5 "$work/ncdump.txt")"
+    grep -Eq "time = UNLIMITED ; // \(([1-9][0-9]*) currently\)" "$work/ncdump.txt" ||
+      fail "no records in the killed run's netCDF file: $(grep UNLIMITED "$work/ncdump.txt")"
+    nc_records=$(sed -nE 's/.*time = UNLIMITED ; \/\/ \(([0-9]+) currently\).*/\1/p' "$work/ncdump.txt")
+    csv_records=$(($(wc -l <"$work/killed.csv") - 1))
+    echo "sim_killed: flight_node said so and exited 3; CSV $csv_records whole records," \
+      "netCDF $nc_records records (ncdump -h opens it), events readable"
     ;;
   sim_killed_wait)
     # --on-sim-lost wait: survives the kill and runs the next sim_node to its end, answering its
@@ -224,15 +240,30 @@ t=1300 request damping on
 t=1400 reel_speed 3 5.0 10
 t=1500 key x
 t=1600 message "after the cut"
+t=1700 request inclined_thrust on
 EOF
-    start_flight "$work/flight.log"
-    start_sim "$work/sim.log" --tmax 3600 --output "$work/cut" --eventfile "$work/cut.ves"
-    wait_exit "$sim_pid" 60 || fail "sim_node exited $?"
-    wait_exit "$flight_pid" 10 || fail "flight_node exited $?"
-    csv_ok "$work/cut.csv"
-    ev="$work/cut.events.csv"
-    csv_ok "$ev"
-    python3 - "$work/cut.csv" "$ev" "$work/cut.ves" <<'EOF' || fail "cut-tether checks"
+    echo_algorithm=${6:-}
+    [ -f "$echo_algorithm" ] || fail "argument 6: no request echo algorithm '$echo_algorithm'"
+    # The same event script lock-step (flight_node over DDS) and free (algorithm in-process):
+    # the time series must be byte-identical, so the cut and the requests reached the flight
+    # node over DDS exactly as the in-process algorithm saw them.
+    for run in spin echo; do
+      algorithm=spin_control
+      [ "$run" = echo ] && algorithm=$echo_algorithm
+      start_flight "$work/flight_$run.log" --algorithm "$algorithm"
+      start_sim "$work/sim_$run.log" --tmax 3600 --output "$work/cut_$run" \
+        --eventfile "$work/cut.ves"
+      wait_exit "$sim_pid" 60 || fail "$run: sim_node exited $?"
+      wait_exit "$flight_pid" 10 || fail "$run: flight_node exited $?"
+      "$sim" "${rig[@]}" --tmax 3600 --pacing free --algorithm "$algorithm" \
+        --output "$work/free_$run" --eventfile "$work/cut.ves" >"$work/free_$run.log" 2>&1 ||
+        fail "$run: free run failed"
+      csv_ok "$work/cut_$run.csv"
+      csv_ok "$work/cut_$run.events.csv"
+      cmp "$work/free_$run.csv" "$work/cut_$run.csv" ||
+        fail "$run: the lock-step CSV differs from the free run with the same events"
+    done
+    python3 - "$work/cut_spin.csv" "$work/cut_spin.events.csv" "$work/cut.ves" <<'EOF' ||
 import csv, math, sys
 # Column names without their units: "tip_x[0] [m]" -> "tip_x[0]", "time [s]" -> "time".
 rows = [{k.split(" [")[0]: v for k, v in r.items()} for r in csv.DictReader(open(sys.argv[1]))]
@@ -243,11 +274,18 @@ def ev(kind, text_part=""):
 cut = ev("tether_cut", "tether 0")
 assert len(cut) == 1 and float(cut[0]["time_s"]) == 1200.0, cut
 assert cut[0]["source"] == script + ":1", cut[0]["source"]
-assert len(ev("script")) == 5, ev("script")
-assert [e["source"] for e in ev("script")] == [f"{script}:{i}" for i in range(1, 6)]
+assert len(ev("script")) == 6, ev("script")
+assert [e["source"] for e in ev("script")] == [f"{script}:{i}" for i in range(1, 7)]
 # The reel speed beyond reel_maxspeed (0.1 m/s) was clamped and the event says so.
 assert ev("clamped", "reel_speed 3"), events
-assert ev("key_unhandled") or ev("key_handled"), events
+# 'x' is bound (sim_node/io/key_bindings.cpp): handled, and it sets the turning request +1.
+key = [e for e in ev("key_handled") if e["text"] == "x"]
+assert len(key) == 1 and float(key[0]["time_s"]) == 1500.0, events
+assert key[0]["source"] == script + ":4", key[0]
+assert not ev("key_unhandled"), events
+req = ev("request", "turning mode +1")
+assert len(req) == 1 and float(req[0]["time_s"]) == 1500.0, events
+assert req[0]["source"] == script + ":4", req[0]
 # Tether 0 flew off with its Remote Unit: its distance from the spacecraft grows after the cut
 # while the other Remote Units stay near their radius.
 def dist(r, w):
@@ -260,9 +298,33 @@ for w in range(1, 6):
 # Reel 3 reeled out at the clamped speed, never faster than 0.1 m/s.
 assert max(float(r["reel_speed[3]"]) for r in rows) <= 0.1 + 1e-12
 assert float(end["reel_outlet[3]"]) > float(before["reel_outlet[3]"]) + 100.0
+# spin_control leaves a cut tether alone (tether0_cut(), or the root its camera lost): the
+# potentiometer of tether 0 changed before the cut and never after; that of tether 1 goes on.
+def pot(w, t0, t1):
+    return {r[f"potentiometer[{w}]"] for r in rows if t0 <= float(r["time"]) <= t1}
+assert len(pot(0, 600, 1200)) > 1, pot(0, 600, 1200)
+assert len(pot(0, 1260, 3600)) == 1, pot(0, 1260, 3600)
+assert len(pot(1, 1260, 3600)) > 1, pot(1, 1260, 3600)
 print("cut_tether: events", len(events), "tether 0 at", round(dist(end, 0)), "m")
 EOF
-    grep -q "tether0_cut" "$work/flight.log" 2>/dev/null || true
+      fail "cut-tether checks (spin_control)"
+    # request_echo_algorithm.c sets potentiometer[1] = 1 MOhm * (1 + damping + 2 inclined
+    # + 4 tether0_cut + 8 (turning + 2)): what the flight node saw, record by record.
+    python3 - "$work/cut_echo.csv" <<'EOF' || fail "cut-tether checks (the requests over DDS)"
+import csv, sys
+rows = [{k.split(" [")[0]: v for k, v in r.items()} for r in csv.DictReader(open(sys.argv[1]))]
+code = {float(r["time"]): round(float(r["potentiometer[1]"]) / 1e6) - 1 for r in rows}
+# time [s] -> expected code: turning 0 (16), + cut (20), + damping (21), turning +1 (29),
+# + inclined thrust (31).
+expected = [(600, 16), (1140, 16), (1260, 20), (1380, 21), (1440, 21), (1560, 29), (1680, 29),
+            (1800, 31), (3600, 31)]
+for t, c in expected:
+    assert code[t] == c, (t, code[t], c)
+# Each change shows in the first record after its event, never before it.
+changes = [t for t in sorted(code) if t - 60 in code and code[t] != code[t - 60]]
+assert changes == [1260, 1320, 1560, 1740], changes
+print("cut_tether: the flight node saw tether0_cut and the requests", sorted(set(code.values())))
+EOF
     ;;
   scene)
     # A viewer joining late gets, in its first Scene sample, the rig and the history; its key
