@@ -16,7 +16,7 @@ flight="$build/flight_node/flight_node"
 work=$(mktemp -d /tmp/ves_lockstep_bench.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 scenario=(--tmax 3600 --realsw=false --algorithm spin_control --progress 0 "$@")
-domain=$(( (RANDOM % 8) + 225 ))  # above the test suite's domain ids
+domain=$(( (RANDOM % 6) + 225 ))  # 225..230: above the test suite's domain ids
 
 wall_of() { sed -n 's/.* ticks of .* in \([0-9.]*\) s wall.*/\1/p' "$1"; }
 # The lock-step run's wall time without the one-off wait for the first answer (discovery).

@@ -45,7 +45,7 @@ set_tests_properties(system_lockstep_sim_first system_lockstep_flight_first syst
 
 
 # sim_node + flight_node as real processes (sim_node_system.sh; one domain id per scenario,
-# 191..200).
+# 191..201).
 add_executable(scene_probe scene_probe.cpp)
 target_link_libraries(scene_probe PRIVATE ves_dds)
 ves_target_warnings(scene_probe)
@@ -60,7 +60,7 @@ add_dependencies(scene_probe ves_test_request_echo_algorithm)
 
 set(ves_sim_node_scenarios determinism flight_first sim_first flight_killed_continue
                            flight_killed_stop sim_killed sim_killed_wait cut_tether scene
-                           realtime)
+                           realtime udp_profile)
 set(ves_sim_node_domain 191)
 foreach(scenario ${ves_sim_node_scenarios})
   add_test(NAME system_sim_node_${scenario}
@@ -73,11 +73,11 @@ foreach(scenario ${ves_sim_node_scenarios})
 endforeach()
 
 # Bodies-engine Lua models under sim_node's pacing with Scene and keys for viewers
-# (lua_session_system.sh, sim_node/app/lua_session.hpp); domain ids 201..204.
+# (lua_session_system.sh, sim_node/app/lua_session.hpp); domain ids 205..208.
 add_executable(lua_scene_probe lua_scene_probe.cpp)
 target_link_libraries(lua_scene_probe PRIVATE ves_dds)
 ves_target_warnings(lua_scene_probe)
-set(ves_lua_session_domain 201)
+set(ves_lua_session_domain 205)
 foreach(scenario scene_keys realtime free_scene lockstep)
   add_test(NAME system_lua_session_${scenario}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lua_session_system.sh ${scenario}

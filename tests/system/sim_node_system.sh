@@ -18,6 +18,9 @@
 #                    byte-identical): spin_control (the rig's response, the events file, the
 #                    algorithm leaves the cut tether alone) and REQUEST_ECHO_ALGORITHM
 #                    (request_echo_algorithm.c: what it saw of tether0_cut and the requests)
+#   udp_profile      both nodes on UDP only (the other-host setup of docs/cosimulation.md) from a
+#                    user's QoS file (--qos_file / --qos-file) whose profile exists nowhere else;
+#                    the lock-step run equals the free one
 # Each scenario uses its own domain id and a partition made of the scenario and this pid.
 set -u
 scenario=$1
@@ -104,6 +107,27 @@ case "$scenario" in
     "$sim" "${rig[@]}" --tmax 10800 --pacing free --output "$work/none" >"$work/none.log" 2>&1
     cmp -s "$work/none.csv" "$work/free.csv" && fail "the algorithm had no effect on the run"
     echo "determinism: $records records identical (lock-step over DDS vs free in-process)"
+    ;;
+  udp_profile)
+    # The user's copy of the QoS file with the UDP profile renamed: only that file has it.
+    qos_src="$(cd "$(dirname "$0")/../.." && pwd)/idl/vesvision_qos.xml"
+    sed 's/profile_name="ves_udp"/profile_name="my_udp"/' "$qos_src" >"$work/my_qos.xml"
+    grep -q 'profile_name="my_udp"' "$work/my_qos.xml" || fail "no ves_udp profile in $qos_src"
+    "$sim" "${rig[@]}" --tmax 1800 --pacing free --algorithm spin_control \
+      --output "$work/free" >"$work/free.log" 2>&1 || fail "free run failed"
+    start_flight "$work/flight.log" --profile my_udp --qos-file "$work/my_qos.xml"
+    start_sim "$work/lockstep.log" --tmax 1800 --output "$work/lockstep" --dds_profile my_udp \
+      --qos_file "$work/my_qos.xml"
+    wait_exit "$sim_pid" 60 || fail "lock-step sim_node (UDP profile) exited $?"
+    wait_exit "$flight_pid" 10 || fail "flight_node (UDP profile) exited $?"
+    cmp "$work/free.csv" "$work/lockstep.csv" || fail "the UDP lock-step CSV differs from the free run"
+    # Without the file the profile is unknown: a clear error naming it, no crash.
+    "$sim" "${rig[@]}" "${dds_sim[@]}" --pacing lockstep --tmax 60 --dds_profile my_udp \
+      --output "$work/bad" >"$work/bad.log" 2>&1
+    code=$?
+    [ "$code" -ne 0 ] && [ "$code" -lt 128 ] || fail "unknown profile: exit code $code"
+    grep -q "my_udp" "$work/bad.log" || fail "the error does not name the profile: $(cat "$work/bad.log")"
+    echo "udp_profile: lock-step over UDP from the user's QoS file equals the free run"
     ;;
   realtime)
     # Both nodes on their own clocks at speed 400: 3600 simulated s in ~9 wall s. The flight

@@ -2,7 +2,7 @@
 #   viewer_model_test   the pure scene model, HUD geometry, image files, options, demo scenes
 #   viewer_xvfb_test    end to end under Xvfb + Mesa llvmpipe: fake_scene_pub -> viewer_node,
 #                       screenshots checked by pixel analysis (each test its own X server and
-#                       DDS domain 211..218)
+#                       DDS domain 211..219)
 add_executable(viewer_model_test viewer_model_test.cpp)
 target_link_libraries(viewer_model_test PRIVATE ves_viewer_core GTest::gtest GTest::gtest_main)
 ves_target_warnings(viewer_model_test)
