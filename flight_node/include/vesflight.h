@@ -123,7 +123,8 @@ int set_resistance(int w, double* R);
  * change from the present motion takes t [s]; if t is too short or not positive, the change is
  * as fast as the hardware allows (reel_maxacc). Before, any mode; during, mode 3; after, mode 1
  * if v == 0.0, else 2. Returns VES_OK, VES_CLAMPED if v is outside
- * [reel_minspeed, reel_maxspeed] (the sim uses the limit), VES_EINVAL, VES_EINDEX. */
+ * [reel_minspeed, reel_maxspeed] (the sim uses the limit), VES_EINVAL, VES_EINDEX, VES_EUNAVAIL
+ * if the tether is known to be cut (nothing is sent). */
 int set_reel_speed(int w, double v, double t);
 
 /* As set_reel_speed for the auxiliary tether reel of Remote Unit w. The sim multiplies v by the
@@ -138,8 +139,9 @@ int set_extrareel_speed(int w, double v, double t);
 
 /* Reel out dL [m] of tether w (negative: reel in) in about t [s] (t not positive or too short:
  * as fast as the hardware allows). Before, the mode is usually 1; if not, set_reel_speed(w,0,0)
- * is implicitly executed first. During, mode 4; after, mode 1. Returns VES_OK, VES_EINVAL,
- * VES_EINDEX. */
+ * is implicitly executed first. During, mode 4; after, mode 1. Returns VES_OK, VES_CLAMPED if
+ * the speed limits forbid reeling in that direction (sent; the sim only stops the reel), VES_EINVAL, VES_EINDEX, VES_EUNAVAIL if the tether is known to be cut (not sent).
+ * The sim's own answer (also for a dL beyond what the reel holds) is in the events file. */
 int change_tether_length(int w, double dL, double t);
 
 /* As change_tether_length for extra tether w. VES_EUNAVAIL without extra tethers. */

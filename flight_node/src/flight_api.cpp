@@ -62,11 +62,34 @@ int tether_error() {
   return sensors() == nullptr ? VES_EUNAVAIL : VES_EINDEX;
 }
 
-int reel_speed_command(CommandKind kind, int w, double v, double t, bool available) {
+// True if this tick's Sensors show main tether w cut at its root (its reel is detached and the
+// sim rejects reel commands for it): tether0_cut() for tether 0, and for any tether the root
+// direction (0, 0, 0) that the sim sends once it is cut (docs/sensors.md; an attached tether
+// has a unit vector). A cut after this tick's Sensors cannot be known here.
+bool main_tether_cut(int w) {
+  const TetherSensorData* t = tether(w);
+  if (t == nullptr) return false;
+  if (w == 0 && sensors()->tether0_cut) return true;
+  const Vec3d& u = t->root_direction;
+  return u[0] == 0.0 && u[1] == 0.0 && u[2] == 0.0;
+}
+
+// The checks every reel command shares; VES_OK if it may be sent. Only main tethers are cut
+// (aux and extra reels sit on the Remote Units).
+int check_reel_command(CommandKind kind, int w, double a0, double t, bool available) {
   const int check = check_tether_command(w);
   if (check != VES_OK) return check;
   if (!available) return VES_EUNAVAIL;
-  if (!is_finite(v) || !is_finite(t)) return VES_EINVAL;
+  if (!is_finite(a0) || !is_finite(t)) return VES_EINVAL;
+  const bool main_reel =
+      kind == CommandKind::kReelSpeed || kind == CommandKind::kChangeTetherLength;
+  if (main_reel && main_tether_cut(w)) return VES_EUNAVAIL;
+  return VES_OK;
+}
+
+int reel_speed_command(CommandKind kind, int w, double v, double t, bool available) {
+  const int check = check_reel_command(kind, w, v, t, available);
+  if (check != VES_OK) return check;
   // Sent as requested; the code tells the caller whether the sim will use a limit instead.
   const ClampedValue clamped = clamp_reel_speed(*t_context->limits, v);
   append(kind, w, v, t);
@@ -74,12 +97,16 @@ int reel_speed_command(CommandKind kind, int w, double v, double t, bool availab
 }
 
 int length_command(CommandKind kind, int w, double dL, double t, bool available) {
-  const int check = check_tether_command(w);
+  const int check = check_reel_command(kind, w, dL, t, available);
   if (check != VES_OK) return check;
-  if (!available) return VES_EUNAVAIL;
-  if (!is_finite(dL) || !is_finite(t)) return VES_EINVAL;
+  // A direction the speed range excludes (reel_maxspeed <= 0 for dL > 0, reel_minspeed >= 0 for
+  // dL < 0) cannot be reeled: the sim only stops the reel (its code 1 or 2). Sent, as a clamped
+  // reel speed is, and reported as VES_CLAMPED.
+  const HardwareLimitsData& l = *t_context->limits;
+  const bool blocked =
+      (dL > 0 && !(l.reel_maxspeed_m_s > 0)) || (dL < 0 && !(l.reel_minspeed_m_s < 0));
   append(kind, w, dL, t);
-  return VES_OK;
+  return blocked ? VES_CLAMPED : VES_OK;
 }
 
 }  // namespace

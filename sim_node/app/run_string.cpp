@@ -8,6 +8,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -58,20 +59,25 @@ struct Lateness {
 constexpr dds::Millis kLostGrace(1500);
 
 // Lock-step tick 0: the flight node may still be starting. flight_wait_first < 0: wait until
-// one answers (a reminder every 10 s), else at most flight_wait_first seconds.
+// one answers (a reminder every 10 s), else at most flight_wait_first seconds. every_second()
+// runs once per second of waiting (the Scene and Status for viewers that join meanwhile).
 dds::SimBridge::WaitResult wait_first_answer(dds::SimBridge& bridge, const io::SimOptions& o,
-                                             ActuatorsData& out) {
-  if (o.flight_wait_first >= 0) {
-    const dds::Millis limit(static_cast<long>(o.flight_wait_first * 1000));
-    return bridge.wait_actuators(0, limit, out, limit);
-  }
-  const dds::Millis slice(10000);
-  for (int waited_s = 10;; waited_s += 10) {
-    const auto res = bridge.wait_actuators(0, slice, out, slice);
-    if (res == dds::SimBridge::WaitResult::kReceived || res == dds::SimBridge::WaitResult::kStopped)
+                                             ActuatorsData& out,
+                                             const std::function<void()>& every_second) {
+  const bool forever = o.flight_wait_first < 0;
+  const auto limit = dds::Millis(static_cast<long>(o.flight_wait_first * 1000));
+  const dds::Millis slice(1000);
+  for (dds::Millis waited(0);; waited += slice) {
+    const dds::Millis wait = forever ? slice : std::min(slice, limit - waited);
+    const auto res = bridge.wait_actuators(0, wait, out, wait);
+    if (res == dds::SimBridge::WaitResult::kReceived ||
+        res == dds::SimBridge::WaitResult::kStopped || (!forever && waited + wait >= limit))
       return res;
-    std::cout << "sim_node: still waiting for flight_node on domain " << o.domain_id
-              << ", partition '" << o.partition << "' (" << waited_s << " s)" << std::endl;
+    every_second();
+    if (forever && (waited + slice).count() % 10000 == 0)
+      std::cout << "sim_node: still waiting for flight_node on domain " << o.domain_id
+                << ", partition '" << o.partition << "' (" << (waited + slice).count() / 1000
+                << " s)" << std::endl;
   }
 }
 
@@ -142,6 +148,19 @@ int run_string(const io::Options& opts) {
   std::vector<double> round_trip_s, blocked_s;
   double first_answer_s = -1;  // lock-step: wall time to the answer of tick 0
   ActuatorsData actuators;
+  // Scene and Status for viewers (state: "running", "waiting").
+  const auto publish_scene_and_status = [&](std::uint64_t k, const char* state) {
+    if (!bridge || !publish_scene) return;
+    bridge->publish_scene(sim.scene(k));
+    StatusData st;
+    st.node = "sim_node";
+    st.state = state;
+    st.time_s = sim.time();
+    st.rate = sim.time() / std::max(1e-9, wall_seconds(wall0));
+    st.overruns = lateness.overruns;
+    bridge->publish_status(st);
+    last_scene_wall = wall_seconds(wall0);
+  };
 
   for (std::uint64_t k = 0;; ++k) {
     const double t_k = static_cast<double>(k) * dt_tick;
@@ -176,18 +195,8 @@ int run_string(const io::Options& opts) {
     // While the flight node computes its answer: the work that does not depend on it, in the
     // same order in every pacing mode (so free and lock-step runs stay bitwise identical).
     sim.write_pending_record();
-    if (bridge && publish_scene && scene_interval > 0 &&
-        wall_seconds(wall0) - last_scene_wall >= scene_interval) {
-      bridge->publish_scene(sim.scene(k));
-      StatusData st;
-      st.node = "sim_node";
-      st.state = "running";
-      st.time_s = sim.time();
-      st.rate = sim.time() / std::max(1e-9, wall_seconds(wall0));
-      st.overruns = lateness.overruns;
-      bridge->publish_status(st);
-      last_scene_wall = wall_seconds(wall0);
-    }
+    if (scene_interval > 0 && wall_seconds(wall0) - last_scene_wall >= scene_interval)
+      publish_scene_and_status(k, "running");
     progress.update(sim.time());
 
     if (local_algorithm) {
@@ -197,7 +206,8 @@ int run_string(const io::Options& opts) {
         const auto wait_start = WallClock::now();
         dds::SimBridge::WaitResult res;
         if (k == 0) {
-          res = wait_first_answer(*bridge, o, actuators);
+          res = wait_first_answer(*bridge, o, actuators,
+                                  [&] { publish_scene_and_status(0, "waiting"); });
         } else {
           // A live flight node gets flight_timeout per tick; once liveliness says none is
           // alive, only kLostGrace (a killed flight node is noticed in ~1 s + kLostGrace).

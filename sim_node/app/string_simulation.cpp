@@ -8,6 +8,8 @@
 
 #include "environment/solar_wind_epoch.hpp"
 #include "environment/string_rig_environment.hpp"
+#include "flight_commands.hpp"
+#include "vesflight.h"
 
 namespace ves::app {
 namespace {
@@ -125,7 +127,8 @@ HardwareLimitsData hardware_limits(const io::SimOptions& o) {
 StringSimulation::StringSimulation(const io::SimOptions& options, bool write_outputs)
     : options_(options),
       limits_(hardware_limits(options)),
-      noise_rng_(static_cast<std::uint64_t>(options.seed) ^ 0x5eed5e45021ull) {
+      noise_rng_(static_cast<std::uint64_t>(options.seed) ^ 0x5eed5e45021ull),
+      flight_codes_(options.Nw) {
   SolarWindOptions sw;
   sw.realsw = options.realsw;
   sw.yyyymmdd = options.yyyymmdd;
@@ -240,8 +243,11 @@ double StringSimulation::noisy(double value, double rel) {
 
 Vec3d StringSimulation::noisy_direction(const Vec3& unit) {
   if (options_.sensor_noise <= 0.0) return to_array(unit);
-  Vec3 n = unit + options_.sensor_noise *
-                      Vec3(normal_(noise_rng_), normal_(noise_rng_), normal_(noise_rng_));
+  // Drawn x, y, z in this order (the order of function arguments is unspecified in C++).
+  const double nx = normal_(noise_rng_);
+  const double ny = normal_(noise_rng_);
+  const double nz = normal_(noise_rng_);
+  const Vec3 n = unit + options_.sensor_noise * Vec3(nx, ny, nz);
   return to_array(n.normalized());
 }
 
@@ -269,7 +275,8 @@ SensorsData StringSimulation::sensors(std::uint64_t tick) {
     }
   }
   const SolarWindSample sw = wind_->sample(s.time_s);
-  // Electron detector: plasma density and the spacecraft potential (the gun sets it).
+  // Electron detector: plasma density and the spacecraft potential (the charge balance of the
+  // circuits, StringRig::get_scpot).
   s.plasma_density_m3 = noisy(sw.density_m3, options_.sensor_noise);
   s.scpot_V = noisy(rig_->get_scpot(), options_.sensor_noise);
   // Ion detector: density and velocity in the Sun-spacecraft frame.
@@ -286,53 +293,44 @@ SensorsData StringSimulation::sensors(std::uint64_t tick) {
 
 int StringSimulation::apply(const ActuatorsData& a) {
   write_pending_record();
+  const int nw = options_.Nw;
+  FlightCodeMemory* const memory = &flight_codes_;
+  // A clamp or rejection is an event (kind "clamped" / "rejected") when its code changes.
+  const auto report = [this](int code, const std::string& what, const std::string& meaning) {
+    record_event(code > 0 ? "clamped" : "rejected",
+                 what + ": code " + std::to_string(code) + " " + meaning, "flight");
+  };
   int clamped = 0;
   if (a.gun_set) {
     // The rig clamps to the gun limits with the same rules as the C API (Table 2 codes).
     double current_A = a.gun_current_A, voltage_V = a.gun_voltage_V;
-    clamped += rig_->set_gun_CV(current_A, voltage_V) != 0;
+    const int rig_code = rig_->set_gun_CV(current_A, voltage_V);
+    const int code = rig_code == kReelRejectedBadValue ? VES_EINVAL : rig_code;
+    clamped += code != VES_OK;
+    if (memory->changed_to(memory->slot(FlightCodeMemory::kGunSlot, -1, true), code)) {
+      const std::string what = "set_gun_CV(I=" + number_text(a.gun_current_A) +
+                               " A, V=" + number_text(a.gun_voltage_V) + " V)";
+      report(code, what,
+             code > 0 ? "clamped to the gun limits: I=" + number_text(current_A) +
+                            " A, V=" + number_text(voltage_V) + " V were set"
+                      : "rejected: NaN or infinite value, nothing was set");
+    }
   }
   for (const CommandRecord& c : a.commands) {
-    int code = 0;
-    switch (c.kind) {
-      case CommandKind::kReelSpeed:
-        code = rig_->set_reel_speed(c.tether, c.arg0, c.arg1);
-        break;
-      case CommandKind::kAuxReelSpeed:
-        code = rig_->set_auxreel_speed(c.tether, c.arg0, c.arg1);
-        break;
-      case CommandKind::kExtraReelSpeed:
-        code = rig_->set_extrareel_speed(c.tether, c.arg0, c.arg1);
-        break;
-      case CommandKind::kChangeTetherLength:
-        code = rig_->change_tether_length(c.tether, c.arg0, c.arg1);
-        break;
-      case CommandKind::kChangeExtratetherLength:
-        code = rig_->change_extratether_length(c.tether, c.arg0, c.arg1);
-        break;
-      case CommandKind::kResistance: {
-        if (c.tether < 0 || c.tether >= options_.Nw) {
-          code = -2;
-          break;
-        }
-        double resistance_Ohm = c.arg0;
-        code = rig_->set_resistance(c.tether, resistance_Ohm);
-        break;
-      }
-      case CommandKind::kThrustScalar:
-        code = rig_->set_thrust_scalar(c.tether, c.arg0);
-        break;
-      case CommandKind::kThrustVector:
-        code = rig_->set_thrust_vector(c.tether, Vec3(c.arg0, c.arg1, c.arg2));
-        break;
-      case CommandKind::kAdditionalForce:
-        code = rig_->set_additional_force(c.arg0);
-        break;
-      case CommandKind::kWriteMessage:
-        message_ = c.text.substr(0, kMaxMessageBytes);
-        break;
-    }
-    clamped += code != 0;
+    const RigAnswer answer = apply_to_rig(*rig_, nw, message_, c);
+    const int code = api_code(answer.code, c, nw);
+    clamped += code != VES_OK;
+    const int kind_slot =
+        known_kind(c.kind) ? static_cast<int>(c.kind) : FlightCodeMemory::kUnknownKindSlot;
+    if (!memory->changed_to(memory->slot(kind_slot, c.tether, is_global(c.kind)), code)) continue;
+    std::string meaning;
+    if (answer.sim_note.empty())
+      meaning = code_meaning(c, code, nw);
+    else if (answer.rig_clamped)
+      meaning = code_meaning(c, code, nw) + "; " + answer.sim_note;
+    else
+      meaning = (code > 0 ? "clamped: " : "rejected: ") + answer.sim_note;
+    report(code, command_text(c), meaning);
   }
   clamped_commands_ += clamped;
   return clamped;
@@ -431,8 +429,17 @@ void StringSimulation::apply_command_event(const io::Event& e) {
     default:
       return;
   }
-  if (!a.gun_set) a.commands.push_back(c);
-  if (apply(a) > 0)
+  // The same clamping path as a flight algorithm's commands (apply()), but a scripted command
+  // always gets its own event below instead of the once-per-change flight events.
+  int code = kReelOk;
+  if (a.gun_set) {
+    double current_A = a.gun_current_A, voltage_V = a.gun_voltage_V;
+    code = rig_->set_gun_CV(current_A, voltage_V);
+  } else {
+    code = apply_to_rig(*rig_, options_.Nw, message_, c).code;
+  }
+  clamped_commands_ += code != kReelOk;
+  if (code != kReelOk)
     record_event("clamped", e.command_text() + ": clamped or rejected by the hardware limits",
                  e.where());
 }

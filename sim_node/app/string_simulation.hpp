@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "environment/solar_wind.hpp"
+#include "flight_commands.hpp"
 #include "io/event_script.hpp"
 #include "io/key_bindings.hpp"
 #include "io/options.hpp"
@@ -111,6 +112,8 @@ class StringSimulation {
   std::size_t records_ = 0;
   bool record_pending_ = false;  // a record is due at the current time (advance_to)
   int clamped_commands_ = 0;
+  // Last answer per (command kind, tether): a clamp repeated every tick is one event.
+  FlightCodeMemory flight_codes_;
 };
 
 }  // namespace ves::app

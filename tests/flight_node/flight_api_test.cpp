@@ -193,7 +193,9 @@ TEST(FlightApi, ResistanceCodesAreTable2) {
 
 TEST(FlightApi, CommandsAreRecordedInCallOrder) {
   auto runner = make_runner(2);
-  const auto& a = run(runner, sensors(2, 9), [] {
+  ves::SensorsData s = sensors(2, 9);
+  s.tether0_cut = false;  // reel commands for tether 0 below (a cut tether: see ReelOfACut...)
+  const auto& a = run(runner, s, [] {
     EXPECT_EQ(set_reel_speed(1, 0.05, 10), VES_OK);
     EXPECT_EQ(set_reel_speed(0, 0.5, 0), VES_CLAMPED);  // above reel_maxspeed 0.1
     EXPECT_EQ(change_tether_length(0, -100, 60), VES_OK);
@@ -221,6 +223,62 @@ TEST(FlightApi, CommandsAreRecordedInCallOrder) {
   EXPECT_EQ(a.commands[5].tether, -1);
   EXPECT_EQ(a.commands[6].text, "hello");
   EXPECT_EQ(a.commands[7].text.size(), ves::kMaxMessageBytes);
+}
+
+TEST(FlightApi, ReelOfACutTetherIsUnavailable) {
+  // Tether 0 cut (tether0_cut() and no root direction), tether 2 cut (no root direction only):
+  // the sim rejects their main reel commands, so the API does not send them.
+  auto runner = make_runner(3);
+  ves::SensorsData s = sensors(3);
+  s.tether0_cut = true;
+  s.tethers[2].root_direction = {0.0, 0.0, 0.0};
+  auto l = limits(3);
+  l.extratethers = true;
+  runner.set_limits(l);
+  const auto& a = run(runner, s, [] {
+    EXPECT_EQ(set_reel_speed(0, 0.05, 10), VES_EUNAVAIL);
+    EXPECT_EQ(change_tether_length(0, 10, 60), VES_EUNAVAIL);
+    EXPECT_EQ(set_reel_speed(2, -0.05, 10), VES_EUNAVAIL);
+    EXPECT_EQ(change_tether_length(2, -10, 60), VES_EUNAVAIL);
+    // Bad values and indices keep their own codes.
+    EXPECT_EQ(change_tether_length(0, NAN, 60), VES_EINVAL);
+    EXPECT_EQ(set_reel_speed(3, 0.05, 10), VES_EINDEX);
+    // The Remote Unit's extra reel and the other tethers are not affected.
+    EXPECT_EQ(change_extratether_length(0, 10, 60), VES_OK);
+    EXPECT_EQ(set_reel_speed(1, 0.05, 10), VES_OK);
+    EXPECT_EQ(change_tether_length(1, 10, 60), VES_OK);
+    EXPECT_EQ(set_thrust_scalar(0, 1e-3), VES_OK);
+  });
+  ASSERT_EQ(a.commands.size(), 4u);  // nothing for the cut tethers' reels
+  EXPECT_EQ(a.commands[0].kind, ves::CommandKind::kChangeExtratetherLength);
+  EXPECT_EQ(a.commands[0].tether, 0);
+  EXPECT_EQ(a.commands[1].tether, 1);
+  EXPECT_EQ(a.commands[2].tether, 1);
+  EXPECT_EQ(a.commands[3].kind, ves::CommandKind::kThrustScalar);
+}
+
+TEST(FlightApi, LengthChangeInAnExcludedDirectionIsClamped) {
+  // reel_maxspeed 0: the reels can only reel in; reel_minspeed 0: only out.
+  auto l = limits(1);
+  l.reel_minspeed_m_s = -0.1;
+  l.reel_maxspeed_m_s = 0.0;
+  ves::SensorsData s = sensors(1);
+  s.tether0_cut = false;
+  auto runner = make_runner(1);
+  runner.set_limits(l);
+  const auto& a = run(runner, s, [] {
+    EXPECT_EQ(change_tether_length(0, 10, 60), VES_CLAMPED);  // out: the sim only stops the reel
+    EXPECT_EQ(change_tether_length(0, -10, 60), VES_OK);
+    EXPECT_EQ(change_tether_length(0, 0, 60), VES_OK);
+  });
+  EXPECT_EQ(a.commands.size(), 3u);  // sent all the same: the reel stops
+  l.reel_minspeed_m_s = 0.0;
+  l.reel_maxspeed_m_s = 0.1;
+  runner.set_limits(l);
+  run(runner, s, [] {
+    EXPECT_EQ(change_tether_length(0, 10, 60), VES_OK);
+    EXPECT_EQ(change_tether_length(0, -10, 60), VES_CLAMPED);
+  });
 }
 
 TEST(FlightApi, InitRunsOnceUntilReset) {
