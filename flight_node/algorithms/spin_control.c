@@ -1,15 +1,19 @@
 /*
  * spin_control.c -- an example E-sail flight algorithm that
  *   1. holds the spin rate with the Remote Unit thrusters (set_thrust_scalar), using the spin
- *      rate estimated from successive camera tip directions, and
- *   2. damps the tethers' out-of-plane oscillations by modulating each tether's voltage through
- *      its potentiometer (set_resistance).
+ *      rate estimated from successive camera tip directions,
+ *   2. brings the electron gun voltage up smoothly once the rig spins steadily, and
+ *   3. damps the tethers' out-of-plane oscillations -- the collective coning mode and each
+ *      tether's own -- by modulating the tethers' voltages through their potentiometers
+ *      (set_resistance).
  *
  * Spin rate. Between ticks the tip direction u_w of tether w turns by the angle
  *   dphi_w = atan2((u_prev x u) . n, u_prev . u)
- * about the spin axis n (estimated once from the mean of u_prev x u, then kept as a sign
- * reference), so omega_w = dphi_w / dt. The target is the rate measured at the first estimate
- * (or SC_TARGET_SPIN_PERIOD_S if positive). Each Remote Unit thruster pushes with
+ * about the spin axis n, so omega_w = dphi_w / dt. n is the direction of the accumulated mean
+ * rotation sum <u_prev x u>, fixed once that has turned by SC_AXIS_ROTATION_RAD (a rig spun up
+ * from rest turns by less than the camera noise in its first ticks); it is a sign reference
+ * afterwards. The target is the rate captured after the spin-up (below), or
+ * SC_TARGET_SPIN_PERIOD_S if positive. Each Remote Unit thruster pushes with
  *   F_w = -(m_eff / tau) L_w (omega_w - omega_target),   |F_w| <= SC_MAX_THRUST_N,
  * i.e. the torque F_w L_w changes the tether's angular momentum m_eff L_w^2 omega_w with time
  * constant tau. Using each tether's own rate also damps in-plane (leading/trailing) swinging.
@@ -18,21 +22,40 @@
  * rate of the first ticks is not the rate to hold: the target is captured only once the mean
  * rate (over the attached tethers) has settled -- two successive SC_SETTLE_BLOCK_S block means
  * within SC_SETTLE_TOLERANCE -- as its mean over the following SC_CAPTURE_TIME_S, which
- * averages out the tethers' in-plane swinging (periods of a few hundred s after the spin-up).
- * Until then the thrusters are off. (Capturing the first measured rate,
- * as an earlier version did, made the controller brake the spin-up: it held a ~7000 s period.)
- * Tethers cut at the root (tether0_cut(), or a root direction the camera no longer sees) are
- * left out of every estimate and get no commands.
+ * averages out the tethers' in-plane swinging. Until then the thrusters are off. (Capturing the
+ * first measured rate, as an earlier version did, made the controller brake the spin-up: it
+ * held a ~7000 s period.) Tethers cut at the root (tether0_cut(), or a root direction the
+ * camera no longer sees) are left out of every estimate and get no commands.
  *
- * Voltage damping. The solar wind pushes every tether along the wind, with a force roughly
- * proportional to the tether's voltage (Janhunen 2009: dF/dz ~ (V0 - V1)). Let s_w = u_w . n be
- * the tip's out-of-plane displacement and v_w = ds_w/dt - <ds/dt> its velocity relative to the
- * common coning motion; sigma = sign(v_sw . n) is the wind's side. A tether moving downwind
- * (sigma v_w > 0) gets a larger potentiometer drop (lower voltage, less push) and one moving
- * upwind a smaller drop, so the wind does negative work on the oscillation:
- *   dV_w = SC_BASE_DROP_FRACTION V_gun (1 + SC_DAMP_GAIN clamp(sigma v_w / v_ref, -1, 1)),
- * v_ref = omega_target SC_DAMP_REF_ANGLE: linear (viscous-like) below an oscillation amplitude
- * of SC_DAMP_REF_ANGLE, saturated above.
+ * Voltage ramp. The solar wind pushes every tether along the wind with a force roughly
+ * proportional to the tether's voltage (Janhunen 2009: dF/dz ~ (V0 - V1)). Switched on at once,
+ * this step load starts the collective coning mode: all Remote Units swing along the wind
+ * relative to the hub at about the spin rate (out-of-plane restoring force T/L = m Omega^2 per
+ * Remote Unit), between no cone and twice the equilibrium cone, and nothing in the rig damps
+ * it; a sail charged before it spins has no tension to carry the force at all and goes slack.
+ * So the gun stays at 0 V until the spin rate has settled (the capture test above; at the
+ * latest at SC_RAMP_LATEST_START_S), then follows V = SC_GUN_VOLTAGE_V S(t / SC_VOLTAGE_RAMP_S)
+ * with the smoothstep S(x) = x^2 (3 - 2 x). A ramp of about one coning period leaves little
+ * oscillation for the damping below.
+ *
+ * Voltage damping. Let s_w = u_w . n be the tip's out-of-plane displacement, <ds/dt> the
+ * common (coning) velocity and v_w = ds_w/dt - <ds/dt> tether w's own; sigma = sign(v_sw . n)
+ * is the wind's side. Where the Remote Units move downwind (sigma v > 0) the potentiometer drop
+ * is made larger (lower voltage, less push), where they move upwind smaller, so the wind does
+ * negative work on the oscillation:
+ *   dV_w = SC_BASE_DROP_FRACTION V_gun (1 + clamp(SC_CONE_GAIN x_c + SC_DAMP_GAIN x_w, +-M)),
+ *   x_c = clamp(sigma <ds/dt> / v_c, -1, 1),  x_w = clamp(sigma v_w / v_d, -1, 1),
+ * v_c = omega SC_CONE_REF_ANGLE, v_d = omega SC_DAMP_REF_ANGLE (viscous-like below those
+ * amplitudes, saturated above), M = SC_MAX_MODULATION < 1 keeps every drop positive.
+ * The velocities are low-passed (second order, corner SC_FILTER_BANDWIDTH omega, damping
+ * SC_FILTER_DAMPING) before use. This is needed, not cosmetic: the force acts along the whole
+ * tether, the sensor sees only its tip, and in the tethers' first string mode (for 20 km
+ * tethers at ~7.7 omega) the tip moves against the bulk of the tether, so raw tip-velocity
+ * feedback pumps that mode (it grew until the tethers went slack). Beyond the filter's corner
+ * the lag exceeds 90 degrees and turns that feedback into damping, while the coning mode at
+ * omega is lagged by only ~30 degrees. (The root direction would be the sensor matched to a
+ * distributed force, but under the sail load it mostly follows the root tension's radial
+ * ringing, and feeding that back made the ringing grow.)
  * The resistance follows from the tether current estimated as I_w = potdrop_w / R_w(previous).
  * Turning and inclined-thrust modes are not implemented by this example.
  */
@@ -49,26 +72,40 @@
 #define SC_TARGET_SPIN_PERIOD_S 0.0    /* > 0: hold this period; else the initial rate [s] */
 #define SC_BASE_DROP_FRACTION 0.25     /* nominal potentiometer drop / gun voltage [-] */
 #define SC_DAMP_GAIN 0.9               /* relative drop modulation [-], below 1 */
-#define SC_DAMP_REF_ANGLE 0.01         /* out-of-plane amplitude of full modulation [rad] */
+#define SC_DAMP_REF_ANGLE 0.02         /* out-of-plane amplitude of full modulation [rad] */
 #define SC_INITIAL_RESISTANCE_OHM 1e7  /* before the tether current is known [Ohm] */
 #define SC_SETTLE_BLOCK_S 200.0        /* block of the settling test [s] */
 #define SC_SETTLE_TOLERANCE 0.03       /* relative change of successive block means [-] */
 #define SC_CAPTURE_TIME_S 1500.0       /* averaging time of the captured target rate [s] */
+#define SC_VOLTAGE_RAMP_S 2500.0       /* smoothstep 0 -> SC_GUN_VOLTAGE_V once spun up [s] */
+#define SC_RAMP_LATEST_START_S 3000.0  /* start the ramp by then even if not settled [s] */
+#define SC_CONE_GAIN 0.8               /* relative drop modulation of the coning mode [-] */
+#define SC_CONE_REF_ANGLE 0.02         /* coning amplitude of full modulation [rad] */
+#define SC_AXIS_ROTATION_RAD 0.5       /* accumulated rotation that fixes the spin axis [rad] */
+#define SC_FILTER_BANDWIDTH 3.0        /* low pass of the velocities: omega_c / spin rate [-] */
+#define SC_FILTER_DAMPING 0.7          /* its damping ratio [-] */
+#define SC_MAX_MODULATION 0.9          /* |relative drop modulation| <= this, below 1 [-] */
 
 static int sc_nw;
 static int sc_have_prev;
 static int sc_have_axis;
 static double sc_axis[3];
+static double sc_axis_sum[3];   /* accumulated mean rotation vector of the tips [rad] */
 static double sc_omega_target;  /* [rad/s] */
 static double sc_gun_voltage_V; /* actually set [V] */
 static double sc_prev_tip[SC_MAX_TETHERS][3];
 static double sc_prev_offplane[SC_MAX_TETHERS];
+static int sc_have_prev_offplane[SC_MAX_TETHERS]; /* sc_prev_offplane[w] is from the last tick */
+static double sc_offvel_filtered[SC_MAX_TETHERS]; /* low-passed out-of-plane velocity [1/s] */
+static double sc_offvel_filtered_rate[SC_MAX_TETHERS]; /* its time derivative [1/s^2] */
 static double sc_resistance_Ohm[SC_MAX_TETHERS];
 static double sc_block_sum, sc_block_time;     /* integral of the mean rate [rad], time [s] */
 static double sc_prev_block_mean;              /* [rad/s], 0: none yet */
 static int sc_capturing;                       /* settled: averaging the target */
 static double sc_capture_sum, sc_capture_time; /* [rad], [s] */
 static int sc_root_seen[SC_MAX_TETHERS];       /* the camera has seen root w */
+static double sc_ramp_start_s;                 /* start of the voltage ramp [s], < 0: not yet */
+static int sc_ramp_done;                       /* the gun is at SC_GUN_VOLTAGE_V */
 
 static double sc_dot(const double a[3], const double b[3]) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -123,7 +160,9 @@ static int sc_capture_target(double mean_omega, double dt_s, double* target) {
 void flight_init(void) {
   double current_A = SC_GUN_CURRENT_A;
   int w;
-  sc_gun_voltage_V = SC_GUN_VOLTAGE_V;
+  sc_gun_voltage_V = 0.0; /* the ramp brings it up once the rig spins */
+  sc_ramp_start_s = -1.0;
+  sc_ramp_done = 0;
   sc_nw = ves_get_tether_count();
   if (sc_nw > SC_MAX_TETHERS) {
     write_message("spin_control: too many tethers, only the first 256 are controlled");
@@ -131,6 +170,7 @@ void flight_init(void) {
   }
   sc_have_prev = 0;
   sc_have_axis = 0;
+  sc_axis_sum[0] = sc_axis_sum[1] = sc_axis_sum[2] = 0.0;
   sc_omega_target = 0.0;
   sc_block_sum = sc_block_time = sc_prev_block_mean = 0.0;
   sc_capturing = 0;
@@ -141,17 +181,19 @@ void flight_init(void) {
     sc_root_seen[w] = 0;
     set_resistance(w, &sc_resistance_Ohm[w]);
   }
-  write_message("spin_control: holding the spin rate, damping by tether voltages");
+  write_message(
+      "spin_control: gun off until the rig spins, then ramped up; holding the spin rate, "
+      "damping by tether voltages");
 }
 
 void flight_step(void) {
   const double dt_s = ves_get_dt_flightalgo();
   double tip[SC_MAX_TETHERS][3];
   double omega[SC_MAX_TETHERS];  /* [rad/s] per tether */
-  double offvel[SC_MAX_TETHERS]; /* [1/s] out-of-plane velocity of u . n */
+  double offvel[SC_MAX_TETHERS]; /* [1/s] out-of-plane velocity of u . n (then filtered) */
   int attached[SC_MAX_TETHERS];
   double mean_cross[3] = {0.0, 0.0, 0.0};
-  double mean_offvel = 0.0, mean_omega = 0.0, wind_side, v_ref;
+  double mean_offvel = 0.0, mean_omega = 0.0, wind_side, v_ref, v_ref_cone, x_cone;
   double n_sw, v_sw[3];
   int w, n_attached = 0;
 
@@ -173,50 +215,105 @@ void flight_step(void) {
     return;
   }
 
-  /* Spin axis: the mean rotation of the tip directions over one tick (fixed afterwards). */
+  /* Spin axis: the direction of the accumulated mean rotation of the tip directions, fixed
+   * once that rotation exceeds SC_AXIS_ROTATION_RAD (a single tick of a rig starting at rest
+   * turns by less than the camera noise). */
   if (!sc_have_axis) {
     double norm;
     for (w = 0; w < sc_nw; ++w) {
       double c[3];
       if (!attached[w]) continue;
       sc_cross(sc_prev_tip[w], tip[w], c);
-      mean_cross[0] += c[0];
-      mean_cross[1] += c[1];
-      mean_cross[2] += c[2];
+      mean_cross[0] += c[0] / n_attached;
+      mean_cross[1] += c[1] / n_attached;
+      mean_cross[2] += c[2] / n_attached;
     }
-    norm = sqrt(sc_dot(mean_cross, mean_cross));
-    if (!(norm > 0.0)) return; /* not spinning yet */
-    sc_axis[0] = mean_cross[0] / norm;
-    sc_axis[1] = mean_cross[1] / norm;
-    sc_axis[2] = mean_cross[2] / norm;
+    sc_axis_sum[0] += mean_cross[0];
+    sc_axis_sum[1] += mean_cross[1];
+    sc_axis_sum[2] += mean_cross[2];
+    norm = sqrt(sc_dot(sc_axis_sum, sc_axis_sum));
+    for (w = 0; w < sc_nw; ++w) {
+      if (!attached[w]) continue;
+      sc_prev_tip[w][0] = tip[w][0];
+      sc_prev_tip[w][1] = tip[w][1];
+      sc_prev_tip[w][2] = tip[w][2];
+    }
+    if (!(norm > SC_AXIS_ROTATION_RAD)) return; /* not spinning (enough) yet */
+    sc_axis[0] = sc_axis_sum[0] / norm;
+    sc_axis[1] = sc_axis_sum[1] / norm;
+    sc_axis[2] = sc_axis_sum[2] / norm;
     sc_have_axis = 1;
-    for (w = 0; w < sc_nw; ++w) sc_prev_offplane[w] = sc_dot(sc_prev_tip[w], sc_axis);
+    for (w = 0; w < sc_nw; ++w) sc_have_prev_offplane[w] = 0;
+    return; /* the rates start with the next tick */
   }
 
-  /* Per-tether spin rate and out-of-plane velocity (attached tethers only). */
+  /* Per-tether spin rate and raw out-of-plane velocity (attached tethers only). */
   for (w = 0; w < sc_nw; ++w) {
     double c[3], offplane;
     omega[w] = offvel[w] = 0.0;
-    if (!attached[w]) continue;
+    if (!attached[w]) {
+      sc_have_prev_offplane[w] = 0;
+      continue;
+    }
     sc_cross(sc_prev_tip[w], tip[w], c);
     omega[w] = atan2(sc_dot(c, sc_axis), sc_dot(sc_prev_tip[w], tip[w])) / dt_s;
     offplane = sc_dot(tip[w], sc_axis);
-    offvel[w] = (offplane - sc_prev_offplane[w]) / dt_s;
+    if (sc_have_prev_offplane[w]) {
+      offvel[w] = (offplane - sc_prev_offplane[w]) / dt_s;
+    } else {
+      sc_offvel_filtered[w] = sc_offvel_filtered_rate[w] = 0.0;
+    }
     sc_prev_offplane[w] = offplane;
-    mean_offvel += offvel[w];
+    sc_have_prev_offplane[w] = 1;
     mean_omega += omega[w];
   }
-  mean_offvel /= n_attached;
   mean_omega /= n_attached;
+
+  /* Low pass of the out-of-plane velocities (see the header): y'' + 2 zeta wc y' + wc^2 y =
+   * wc^2 v, semi-implicit Euler (wc dt <= 0.5 keeps it stable); then the common and the
+   * per-tether parts. */
+  {
+    double wc = SC_FILTER_BANDWIDTH * fabs(sc_omega_target != 0.0 ? sc_omega_target : mean_omega);
+    if (wc * dt_s > 0.5) wc = 0.5 / dt_s;
+    for (w = 0; w < sc_nw; ++w) {
+      if (!attached[w]) continue;
+      sc_offvel_filtered_rate[w] +=
+          dt_s * (wc * wc * (offvel[w] - sc_offvel_filtered[w]) -
+                  2.0 * SC_FILTER_DAMPING * wc * sc_offvel_filtered_rate[w]);
+      sc_offvel_filtered[w] += dt_s * sc_offvel_filtered_rate[w];
+      offvel[w] = sc_offvel_filtered[w];
+      mean_offvel += offvel[w];
+    }
+  }
+  mean_offvel /= n_attached;
   for (w = 0; w < sc_nw; ++w)
     if (attached[w]) offvel[w] -= mean_offvel;
 
-  /* Target: a fixed period, or the rate once it has settled after the spin-up. */
-  if (sc_omega_target == 0.0) {
+  /* Target: a fixed period, or the rate once it has settled after the spin-up. The settling
+   * test also runs with a fixed period: it starts the voltage ramp. */
+  if (sc_omega_target == 0.0 || !sc_capturing) {
+    double captured = 0.0;
+    if (sc_capture_target(mean_omega, dt_s, &captured) && sc_omega_target == 0.0)
+      sc_omega_target = captured;
     if (SC_TARGET_SPIN_PERIOD_S > 0.0)
       sc_omega_target = 6.283185307179586 / SC_TARGET_SPIN_PERIOD_S;
-    else
-      sc_capture_target(mean_omega, dt_s, &sc_omega_target);
+  }
+
+  /* 2. Gun voltage: 0 until the rig spins steadily, then the smoothstep ramp. */
+  if (!sc_ramp_done) {
+    const double t_s = get_time();
+    if (sc_ramp_start_s < 0.0 && (sc_capturing || t_s >= SC_RAMP_LATEST_START_S))
+      sc_ramp_start_s = t_s;
+    if (sc_ramp_start_s >= 0.0) {
+      const double x = sc_clamp((t_s - sc_ramp_start_s) / SC_VOLTAGE_RAMP_S, 0.0, 1.0);
+      double current_A = SC_GUN_CURRENT_A;
+      sc_gun_voltage_V = SC_GUN_VOLTAGE_V * x * x * (3.0 - 2.0 * x);
+      set_gun_CV(&current_A, &sc_gun_voltage_V);
+      if (x >= 1.0) {
+        sc_ramp_done = 1;
+        write_message("spin_control: gun at full voltage");
+      }
+    }
   }
 
   /* 1. Spin-rate hold by the Remote Unit thrusters (off until the target is known). */
@@ -229,19 +326,24 @@ void flight_step(void) {
     set_thrust_scalar(w, sc_clamp(thrust_N, -SC_MAX_THRUST_N, SC_MAX_THRUST_N));
   }
 
-  /* 2. Out-of-plane damping by the potentiometers. */
+  /* 3. Out-of-plane damping by the potentiometers: the coning mode and each tether's own. */
   v_ref = fabs(sc_omega_target != 0.0 ? sc_omega_target : mean_omega) * SC_DAMP_REF_ANGLE;
   wind_side = 1.0;
   if (get_solar_wind(&n_sw, &v_sw[0], &v_sw[1], &v_sw[2]) == VES_OK)
     wind_side = sc_dot(v_sw, sc_axis) >= 0.0 ? 1.0 : -1.0;
+  v_ref_cone = fabs(sc_omega_target != 0.0 ? sc_omega_target : mean_omega) * SC_CONE_REF_ANGLE;
+  x_cone = v_ref_cone > 0.0 ? sc_clamp(wind_side * mean_offvel / v_ref_cone, -1.0, 1.0) : 0.0;
   for (w = 0; w < sc_nw; ++w) {
     const double potdrop_V = get_potdrop(w);
     double x = 0.0, drop_V;
     if (!attached[w]) continue;
     if (v_ref > 0.0) x = sc_clamp(wind_side * offvel[w] / v_ref, -1.0, 1.0);
-    drop_V = SC_BASE_DROP_FRACTION * sc_gun_voltage_V * (1.0 + SC_DAMP_GAIN * x);
-    /* Tether current from the last setting; unknown (no drop) -> keep the resistance. */
-    if (potdrop_V > 0.0 && sc_resistance_Ohm[w] > 0.0) {
+    drop_V = SC_BASE_DROP_FRACTION * sc_gun_voltage_V *
+             (1.0 + sc_clamp(SC_CONE_GAIN * x_cone + SC_DAMP_GAIN * x, -SC_MAX_MODULATION,
+                             SC_MAX_MODULATION));
+    /* Tether current from the last setting; unknown (no drop) or no drop wanted (gun still
+     * at 0 V) -> keep the resistance (a 0 Ohm setting would never show a current again). */
+    if (potdrop_V > 0.0 && sc_resistance_Ohm[w] > 0.0 && drop_V > 0.0) {
       const double current_A = potdrop_V / sc_resistance_Ohm[w];
       sc_resistance_Ohm[w] = drop_V / current_A;
     }

@@ -199,6 +199,7 @@ int run_sim(const Options& o, pid_t& flight_pid, int progress_fd) {
         ves::flight::find_algorithm(o.check.substr(10)));
     reference->set_limits(limits);
   }
+  int ticks_with_commands = 0;  // --check inprocess: the comparison must not be vacuous
   const auto start = Clock::now();
   for (int k = 0; k < o.ticks; ++k) {
     const auto sensors = make_sensors(static_cast<std::uint64_t>(k), o.nw, limits.dt_flightalgo_s);
@@ -244,7 +245,7 @@ int run_sim(const Options& o, pid_t& flight_pid, int progress_fd) {
       // Bitwise: operator== compares every double with ==.
       const auto& expected = reference->step(sensors);
       CHECK(expected == actuators, "tick %d: DDS commands differ from the in-process run", k);
-      CHECK(!actuators.commands.empty() || k < 2, "tick %d: no commands at all", k);
+      if (!actuators.commands.empty() || actuators.gun_set) ++ticks_with_commands;
     }
     if (k == o.kill_flight_at && flight_pid > 0) {
       ::kill(flight_pid, SIGKILL);
@@ -258,6 +259,10 @@ int run_sim(const Options& o, pid_t& flight_pid, int progress_fd) {
     }
   }
   const double total_s = std::chrono::duration<double>(Clock::now() - start).count();
+  // The algorithm may wait for its sensors to settle (spin_control: ~100 ticks), then commands.
+  if (reference)
+    CHECK(ticks_with_commands >= o.ticks / 2, "commands in only %d of %d ticks",
+          ticks_with_commands, o.ticks);
   ves::StatusData status;
   status.node = "fake_sim";
   status.state = "finished";

@@ -311,14 +311,15 @@ req = ev("request", "turning mode +1")
 assert len(req) == 1 and float(req[0]["time_s"]) == 1500.0, events
 assert req[0]["source"] == script + ":4", req[0]
 # Tether 0 flew off with its Remote Unit: its distance from the spacecraft grows after the cut
-# while the other Remote Units stay near their radius.
+# while the other Remote Units stay near their radius (plus what their reels let out: tether 3).
 def dist(r, w):
     return math.sqrt(sum(float(r[f"tip_{a}[{w}]"]) ** 2 for a in "xyz"))
 before = [r for r in rows if float(r["time"]) == 1200.0][0]
 end = rows[-1]
 assert dist(end, 0) > dist(before, 0) + 500.0, (dist(before, 0), dist(end, 0))
 for w in range(1, 6):
-    assert abs(dist(end, w) - dist(before, w)) < 200.0, (w, dist(before, w), dist(end, w))
+    reeled = float(end[f"reel_outlet[{w}]"]) - float(before[f"reel_outlet[{w}]"])
+    assert abs(dist(end, w) - dist(before, w) - reeled) < 200.0, (w, dist(before, w), dist(end, w), reeled)
 # Reel 3 reeled out at the clamped speed, never faster than 0.1 m/s.
 assert max(float(r["reel_speed[3]"]) for r in rows) <= 0.1 + 1e-12
 assert float(end["reel_outlet[3]"]) > float(before["reel_outlet[3]"]) + 100.0
