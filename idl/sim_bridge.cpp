@@ -154,6 +154,9 @@ int SimBridge::flight_node_losses() {
 int SimBridge::sensors_readers_matched() {
   return ep_->sensors.matched();
 }
+int SimBridge::scene_readers_matched() {
+  return ep_->scene.matched();
+}
 
 void SimBridge::publish_scene(const SceneData& scene) {
   auto sample = to_idl(scene);

@@ -65,6 +65,8 @@ class SimBridge {
   int flight_node_losses();
   // Matched readers of Sensors (a flight node has subscribed).
   int sensors_readers_matched();
+  // Matched Scene readers (viewers); without one, building a Scene is wasted work.
+  int scene_readers_matched();
 
   void publish_scene(const SceneData& scene);  // best effort; the caller decimates the rate
   void publish_event(const EventData& event);

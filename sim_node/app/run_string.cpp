@@ -151,7 +151,8 @@ int run_string(const io::Options& opts) {
   // Scene and Status for viewers (state: "running", "waiting").
   const auto publish_scene_and_status = [&](std::uint64_t k, const char* state) {
     if (!bridge || !publish_scene) return;
-    bridge->publish_scene(sim.scene(k));
+    // Scene only when a viewer listens (it joins within one scene interval of matching).
+    if (bridge->scene_readers_matched() > 0) bridge->publish_scene(sim.scene(k));
     StatusData st;
     st.node = "sim_node";
     st.state = state;
