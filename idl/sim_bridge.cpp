@@ -57,13 +57,14 @@ void SimBridge::publish_limits(const HardwareLimitsData& limits) {
 void SimBridge::republish_limits_on_new_reader() {
   // Transient-local delivery alone proved unreliable for a reader that matched while the
   // machine was loaded (seen once in ~20 parallel runs): re-send the limits whenever a new
-  // flight node appears. A repeated, identical HardwareLimits sample is harmless.
-  const int matched = ep_->sensors.matched();
-  if (have_limits_ && matched > sensors_readers_seen_) {
+  // HardwareLimits reader has matched (counting that reader, not the Sensors one: a flight
+  // node's endpoints match one by one). A repeated, identical sample is harmless.
+  const int matched = ep_->limits.matched();
+  if (have_limits_ && matched > limits_readers_seen_) {
     auto sample = to_idl(limits_);
     ep_->limits.write(sample);
   }
-  sensors_readers_seen_ = matched;
+  limits_readers_seen_ = matched;
 }
 
 void SimBridge::publish_sensors(const SensorsData& sensors) {

@@ -88,7 +88,7 @@ class SimBridge {
   std::uint64_t run_id_ = 0;
   HardwareLimitsData limits_;
   bool have_limits_ = false;
-  int sensors_readers_seen_ = 0;
+  int limits_readers_seen_ = 0;  // HardwareLimits readers matched at the last check
   std::atomic<bool> stop_{false};
   std::uint64_t discarded_ = 0;
   std::chrono::microseconds poll_before_block_{0};
