@@ -57,7 +57,20 @@ Participant::Participant(const DdsConfig& config) : config_(config) {
     throw std::invalid_argument("ves::dds::Participant: unknown participant profile '" +
                                 config.profile + "' (profiles: ves_local, ves_shm, ves_udp)");
   qos.name(config.node_name);
-  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(config.domain_id), qos);
+  const auto domain = static_cast<fdds::DomainId_t>(config.domain_id);
+  // A participant id of its own rather than the lowest free one: a node restarted after a
+  // SIGKILL would otherwise take the dead process's id and with it its shared-memory ports,
+  // which the surviving peers still have mapped to the dead listener (Fast DDS 2.9; measured:
+  // a flight node restarted next to a running sim got no Sensors in ~1 of 6 restarts, 0 of 40
+  // with this). Ids 0..31 are the ones the initial peers (maxInitialPeersRange) reach; if the
+  // id is taken, the lowest free one as before.
+  if (qos.wire_protocol().participant_id < 0) {
+    fdds::DomainParticipantQos own = qos;
+    std::random_device device;
+    own.wire_protocol().participant_id = static_cast<int32_t>(device() % 32u);
+    participant_ = factory->create_participant(domain, own);
+  }
+  if (participant_ == nullptr) participant_ = factory->create_participant(domain, qos);
   if (participant_ == nullptr)
     throw std::runtime_error("ves::dds::Participant: cannot create a participant on domain " +
                              std::to_string(config.domain_id) + " with profile '" + config.profile +

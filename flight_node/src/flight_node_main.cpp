@@ -232,12 +232,18 @@ class FlightNode {
   }
 
   bool wait_for_limits() {
-    const auto deadline = Clock::now() + Millis(30000);
+    const auto start = Clock::now();
+    const auto deadline = start + Millis(30000);
+    bool said = false;
     ves::HardwareLimitsData limits;
     while (Clock::now() < deadline && !bridge_.request_stop_flag().load()) {
       if (bridge_.take_limits(limits)) {
         runner_.set_limits(limits);
         return true;
+      }
+      if (!said && Clock::now() - start > Millis(2000)) {
+        std::fprintf(stderr, "flight_node: Sensors arrive but no HardwareLimits yet; waiting\n");
+        said = true;
       }
       std::this_thread::sleep_for(Millis(10));
     }

@@ -87,7 +87,9 @@ int Reel::change_length(double now_s, double delta_length_m, double duration_s) 
   double vc = dist <= vmax * vmax / a ? std::sqrt(dist * a) : vmax;  // fastest profile
   const double t_min = dist / vc + vc / a;
   const double tau = duration_s - (start_s - now_s);
-  if (tau > t_min) vc = 0.5 * (a * tau - std::sqrt(a * a * tau * tau - 4.0 * a * dist));
+  // The smaller root of a vc^2 - a tau vc + a dist = 0, in the form without cancellation (the
+  // textbook 0.5 (a tau - sqrt(...)) loses every digit for a long tau or a small dist).
+  if (tau > t_min) vc = 2.0 * a * dist / (a * tau + std::sqrt(a * a * tau * tau - 4.0 * a * dist));
   const double t_acc = vc / a;
   const double t_cruise = std::max(0.0, dist / vc - vc / a);
   const double sgn = D > 0.0 ? 1.0 : -1.0;

@@ -91,6 +91,17 @@ TEST(Reel, LengthCommandMovesExactlyDeltaLInRequestedTime) {
   EXPECT_NEAR(reel.state().outlet_m, 850.0, 1e-9);
 }
 
+// A slow command (dL tiny against a tau^2): the cruise speed keeps its digits, so the profile
+// still takes the requested time (the textbook root formula gave 1.34e9 s for 1e9 s).
+TEST(Reel, SlowLengthCommandTakesTheRequestedTime) {
+  Reel reel(limits(), 1000.0);
+  EXPECT_EQ(reel.change_length(0.0, 10.0, 1e9), kReelOk);
+  EXPECT_NEAR(reel.command_time_remaining_s(0.0), 1e9, 1e-6 * 1e9);
+  Reel quick(limits(), 1000.0);
+  EXPECT_EQ(quick.change_length(0.0, 1e-3, 1e5), kReelOk);
+  EXPECT_NEAR(quick.command_time_remaining_s(0.0), 1e5, 1e-6 * 1e5);
+}
+
 TEST(Reel, LengthCommandWhileMovingStopsFirst) {
   Reel reel(limits(), 1000.0);
   reel.set_speed(0.0, 0.1, 0.0);
