@@ -350,7 +350,7 @@ std::vector<OptionSpec> build_registry() {
                    run, "not empty", non_empty()));
   r.push_back(make("flight_timeout", &S::flight_timeout, "10", "s",
                    "pacing=lockstep: wall time to wait for the flight node's commands of a "
-                   "tick before applying flight_lost_policy (the first tick waits 6x longer)",
+                   "tick before applying flight_lost_policy (tick 0: flight_wait_first)",
                    run, "> 0", positive()));
   r.push_back(make("flight_wait_first", &S::flight_wait_first, "-1", "s",
                    "pacing=lockstep: wall time to wait for a flight node's first answer (tick "
