@@ -294,7 +294,6 @@ SensorsData StringSimulation::sensors(std::uint64_t tick) {
 int StringSimulation::apply(const ActuatorsData& a) {
   write_pending_record();
   const int nw = options_.Nw;
-  FlightCodeMemory* const memory = &flight_codes_;
   // A clamp or rejection is an event (kind "clamped" / "rejected") when its code changes.
   const auto report = [this](int code, const std::string& what, const std::string& meaning) {
     record_event(code > 0 ? "clamped" : "rejected",
@@ -307,7 +306,7 @@ int StringSimulation::apply(const ActuatorsData& a) {
     const int rig_code = rig_->set_gun_CV(current_A, voltage_V);
     const int code = rig_code == kReelRejectedBadValue ? VES_EINVAL : rig_code;
     clamped += code != VES_OK;
-    if (memory->changed_to(memory->slot(FlightCodeMemory::kGunSlot, -1, true), code)) {
+    if (flight_codes_.changed_to(flight_codes_.slot(FlightCodeMemory::kGunSlot, -1, true), code)) {
       const std::string what = "set_gun_CV(I=" + number_text(a.gun_current_A) +
                                " A, V=" + number_text(a.gun_voltage_V) + " V)";
       report(code, what,
@@ -322,7 +321,8 @@ int StringSimulation::apply(const ActuatorsData& a) {
     clamped += code != VES_OK;
     const int kind_slot =
         known_kind(c.kind) ? static_cast<int>(c.kind) : FlightCodeMemory::kUnknownKindSlot;
-    if (!memory->changed_to(memory->slot(kind_slot, c.tether, is_global(c.kind)), code)) continue;
+    if (!flight_codes_.changed_to(flight_codes_.slot(kind_slot, c.tether, is_global(c.kind)), code))
+      continue;
     std::string meaning;
     if (answer.sim_note.empty())
       meaning = code_meaning(c, code, nw);
@@ -383,7 +383,7 @@ void StringSimulation::handle_key(const std::string& key, const std::string& sou
 
 void StringSimulation::apply_command_event(const io::Event& e) {
   // Scripted commands go through the same clamping path as a flight algorithm's.
-  ActuatorsData a;
+  bool gun = false;  // set_gun_CV(value[0] A, value[1] V) instead of a command record
   CommandRecord c;
   c.tether = e.tether;
   c.arg0 = e.value[0];
@@ -422,9 +422,7 @@ void StringSimulation::apply_command_event(const io::Event& e) {
       c.text = e.text;
       break;
     case io::EventKind::kGun:
-      a.gun_set = true;
-      a.gun_current_A = e.value[0];
-      a.gun_voltage_V = e.value[1];
+      gun = true;
       break;
     default:
       return;
@@ -432,8 +430,8 @@ void StringSimulation::apply_command_event(const io::Event& e) {
   // The same clamping path as a flight algorithm's commands (apply()), but a scripted command
   // always gets its own event below instead of the once-per-change flight events.
   int code = kReelOk;
-  if (a.gun_set) {
-    double current_A = a.gun_current_A, voltage_V = a.gun_voltage_V;
+  if (gun) {
+    double current_A = e.value[0], voltage_V = e.value[1];
     code = rig_->set_gun_CV(current_A, voltage_V);
   } else {
     code = apply_to_rig(*rig_, options_.Nw, message_, c).code;
