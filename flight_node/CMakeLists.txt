@@ -3,7 +3,7 @@
 
 # The C API and the runner (no DDS): also linked into sim_node for in-process (free) runs.
 add_library(ves_flight_api STATIC src/flight_api.cpp src/flight_runner.cpp
-                                  src/algorithm_registry.cpp)
+                                  src/flight_state_envelope.cpp src/algorithm_registry.cpp)
 set_target_properties(ves_flight_api PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(ves_flight_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                                  ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -13,6 +13,7 @@ ves_target_warnings(ves_flight_api)
 # Example algorithms: plain C99, -Wall -Wextra -pedantic -Werror. Each is built twice:
 #   libves_algo_<name>.so   for `flight_node --algorithm path/libves_algo_<name>.so`
 #   built in                with its entry points renamed to ves_builtin_<name>_init/_step
+#                           (and its state hook to ves_builtin_<name>_state_size/_save/_restore)
 # -ffp-contract=off as for C++: built-in, plugin and sim_node copies give bitwise equal results.
 set(VES_FLIGHT_C_FLAGS -std=c99 -Wall -Wextra -pedantic -Werror -ffp-contract=off)
 set(VES_BUILTIN_ALGORITHMS constant_voltage spin_control)
@@ -28,7 +29,10 @@ foreach(algo ${VES_BUILTIN_ALGORITHMS})
   target_include_directories(ves_algo_${algo}_builtin PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_compile_options(ves_algo_${algo}_builtin PRIVATE ${VES_FLIGHT_C_FLAGS})
   target_compile_definitions(ves_algo_${algo}_builtin PRIVATE
-    flight_init=ves_builtin_${algo}_init flight_step=ves_builtin_${algo}_step)
+    flight_init=ves_builtin_${algo}_init flight_step=ves_builtin_${algo}_step
+    flight_state_size=ves_builtin_${algo}_state_size
+    flight_state_save=ves_builtin_${algo}_state_save
+    flight_state_restore=ves_builtin_${algo}_state_restore)
   list(APPEND builtin_objects $<TARGET_OBJECTS:ves_algo_${algo}_builtin>)
 endforeach()
 target_sources(ves_flight_api PRIVATE ${builtin_objects})

@@ -1,6 +1,9 @@
 // Field-by-field conversion plain struct <-> generated IDL type (dds_convert.hpp).
 #include "dds_convert.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace ves::dds {
 
 namespace {
@@ -27,6 +30,18 @@ Polyline polyline(const idl::TetherPolyline& p) {
   out.reserve(p.points_m().size());
   for (const auto& point : p.points_m()) out.push_back(vec(point));
   return out;
+}
+
+// A flight state blob (field `where`): checked against kMaxFlightStateBytes before it is
+// copied, so an oversized (hostile) sample is refused with an error instead of allocated again.
+const std::vector<std::uint8_t>& checked_flight_state(const std::vector<std::uint8_t>& blob,
+                                                      const char* where) {
+  if (blob.size() > kMaxFlightStateBytes)
+    throw std::invalid_argument(std::string("ves::dds: ") + where + " holds " +
+                                std::to_string(blob.size()) + " bytes, more than the " +
+                                std::to_string(kMaxFlightStateBytes) +
+                                "-byte (16 MiB) limit of a flight state; refused");
+  return blob;
 }
 
 }  // namespace
@@ -59,6 +74,7 @@ idl::Sensors to_idl(const SensorsData& in) {
   out.turning_mode_requested(in.turning_mode_requested);
   out.inclined_thrust_maximisation_requested(in.inclined_thrust_maximisation_requested);
   out.tether0_cut(in.tether0_cut);
+  out.flight_state_requested(in.flight_state_requested);
   return out;
 }
 
@@ -90,6 +106,7 @@ SensorsData from_idl(const idl::Sensors& in) {
   out.turning_mode_requested = in.turning_mode_requested();
   out.inclined_thrust_maximisation_requested = in.inclined_thrust_maximisation_requested();
   out.tether0_cut = in.tether0_cut();
+  out.flight_state_requested = in.flight_state_requested();
   return out;
 }
 
@@ -112,6 +129,8 @@ idl::Actuators to_idl(const ActuatorsData& in) {
     o.text(c.text);
     out.commands().push_back(o);
   }
+  out.has_state_hook(in.has_state_hook);
+  out.flight_state(checked_flight_state(in.flight_state, "Actuators.flight_state"));
   return out;
 }
 
@@ -137,6 +156,8 @@ ActuatorsData from_idl(const idl::Actuators& in) {
     o.text = c.text().substr(0, kMaxMessageBytes);
     out.commands.push_back(std::move(o));
   }
+  out.has_state_hook = in.has_state_hook();
+  out.flight_state = checked_flight_state(in.flight_state(), "Actuators.flight_state");
   return out;
 }
 
@@ -154,6 +175,9 @@ idl::HardwareLimits to_idl(const HardwareLimitsData& in) {
   out.dt_flightalgo_s(in.dt_flightalgo_s);
   out.extratethers(in.extratethers);
   out.auxtethers(in.auxtethers);
+  out.run_id(in.run_id);
+  out.restore_flight_state(
+      checked_flight_state(in.restore_flight_state, "HardwareLimits.restore_flight_state"));
   return out;
 }
 
@@ -171,6 +195,9 @@ HardwareLimitsData from_idl(const idl::HardwareLimits& in) {
   out.dt_flightalgo_s = in.dt_flightalgo_s();
   out.extratethers = in.extratethers();
   out.auxtethers = in.auxtethers();
+  out.run_id = in.run_id();
+  out.restore_flight_state =
+      checked_flight_state(in.restore_flight_state(), "HardwareLimits.restore_flight_state");
   return out;
 }
 

@@ -1,4 +1,6 @@
 // Conversion between the plain structs (messages.hpp) and the fastddsgen types.
+// Actuators and HardwareLimits throw std::invalid_argument (naming the field) for a flight state
+// blob over kMaxFlightStateBytes (16 MiB), in either direction; nothing else throws.
 #pragma once
 
 #include "messages.hpp"

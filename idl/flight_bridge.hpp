@@ -29,7 +29,9 @@ class FlightBridge {
 
   const DdsConfig& config() const;
 
-  // The newest HardwareLimits received since the last call (true), if any.
+  // The newest HardwareLimits received since the last call (true), if any. Throws
+  // std::invalid_argument for a sample whose restore_flight_state is over 16 MiB
+  // (kMaxFlightStateBytes): refused, not copied.
   bool take_limits(HardwareLimitsData& out);
   // Waits for the next Sensors sample. If several are waiting (a late joiner gets the
   // transient-local history), only the newest is returned: the older ones are stale.

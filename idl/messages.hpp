@@ -51,6 +51,8 @@ struct SensorsData {
   std::int32_t turning_mode_requested = 0;  // -2..+2
   bool inclined_thrust_maximisation_requested = false;
   bool tether0_cut = false;
+  // The sim asks for the algorithm's state after this tick's step (ActuatorsData::flight_state).
+  bool flight_state_requested = false;
 };
 
 // The kind of one command record (the C API call that made it).
@@ -83,6 +85,10 @@ struct CommandRecord {
 };
 constexpr std::size_t kMaxMessageBytes = 255;
 
+// Largest flight state blob (FlightRunner::save_state) a program accepts or sends [bytes]:
+// 16 MiB; a larger one is refused with an error rather than allocated.
+constexpr std::size_t kMaxFlightStateBytes = std::size_t{16} << 20;
+
 // The answer of the flight algorithm to Sensors{k}.
 struct ActuatorsData {
   std::uint64_t run_id = 0;             // run_id of the Sensors answered (DDS bridge)
@@ -92,7 +98,13 @@ struct ActuatorsData {
   double gun_current_A = 0;             // [A]
   double gun_voltage_V = 0;             // [V]
   std::vector<CommandRecord> commands;  // in call order
-  // Same commands for the same tick (run_id, a transport detail, is not compared).
+  // The algorithm has the state hook (vesflight.h flight_state_*); always filled by the runner.
+  bool has_state_hook = false;
+  // FlightRunner::save_state() after this tick's step if SensorsData::flight_state_requested
+  // and the algorithm has the hook, else empty.
+  std::vector<std::uint8_t> flight_state;
+  // Same commands for the same tick (run_id, a transport detail, is not compared, nor the
+  // state fields, which are not commands).
   bool operator==(const ActuatorsData& o) const {
     return tick == o.tick && time_s == o.time_s && gun_set == o.gun_set &&
            gun_current_A == o.gun_current_A && gun_voltage_V == o.gun_voltage_V &&
@@ -106,6 +118,8 @@ struct ActuatorsData {
     gun_current_A = 0;
     gun_voltage_V = 0;
     commands.clear();
+    has_state_hook = false;
+    flight_state.clear();
   }
 };
 
@@ -123,13 +137,21 @@ struct HardwareLimitsData {
   double dt_flightalgo_s = 5.0;        // [s]
   bool extratethers = false;
   bool auxtethers = false;
+  // The sim run these limits belong to (SimBridge stamps its run_id); 0: not given (the flight
+  // node then goes by Sensors.run_id). A flight node seeing a new run_id starts the algorithm
+  // anew, or restores restore_flight_state into it.
+  std::uint64_t run_id = 0;
+  // A FlightRunner::save_state() blob for the flight node to restore at the start of this run
+  // (a restored checkpoint); empty: the run starts with flight_init().
+  std::vector<std::uint8_t> restore_flight_state;
   bool operator==(const HardwareLimitsData& o) const {
     return gun_maxcurrent_A == o.gun_maxcurrent_A && gun_maxvoltage_V == o.gun_maxvoltage_V &&
            gun_perveance_A_V1_5 == o.gun_perveance_A_V1_5 && gun_maxpower_W == o.gun_maxpower_W &&
            max_resistance_Ohm == o.max_resistance_Ohm && reel_minspeed_m_s == o.reel_minspeed_m_s &&
            reel_maxspeed_m_s == o.reel_maxspeed_m_s && reel_maxacc_m_s2 == o.reel_maxacc_m_s2 &&
            nw == o.nw && dt_flightalgo_s == o.dt_flightalgo_s && extratethers == o.extratethers &&
-           auxtethers == o.auxtethers;
+           auxtethers == o.auxtethers && run_id == o.run_id &&
+           restore_flight_state == o.restore_flight_state;
   }
 };
 

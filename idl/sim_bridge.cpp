@@ -49,8 +49,9 @@ const DdsConfig& SimBridge::config() const {
 
 void SimBridge::publish_limits(const HardwareLimitsData& limits) {
   limits_ = limits;
+  limits_.run_id = run_id_;  // the flight node starts (or restores) its algorithm per run
   have_limits_ = true;
-  auto sample = to_idl(limits);
+  auto sample = to_idl(limits_);
   ep_->limits.write(sample);
 }
 

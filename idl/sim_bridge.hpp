@@ -2,8 +2,9 @@
 //
 // Lock-step: publish_sensors(Sensors{k}) then wait_actuators(k, timeout) before advancing.
 // Real time: publish_sensors() every tick and poll_actuators() for the newest answer.
-// The bridge stamps every Sensors sample with this run's run_id and ignores Actuators of other
-// runs and of other ticks, so a restarted flight node or an old history can never be applied.
+// The bridge stamps every Sensors and HardwareLimits sample with this run's run_id and ignores
+// Actuators of other runs and of other ticks, so a restarted flight node or an old history can
+// never be applied.
 // It never clamps: the sim applies ves::clamp_* (hardware_clamp.hpp) to what it receives.
 #pragma once
 
@@ -37,7 +38,9 @@ class SimBridge {
   std::uint64_t run_id() const { return run_id_; }
   const DdsConfig& config() const;
 
-  // Hardware limits (transient-local: a flight node that joins later gets them).
+  // Hardware limits (transient-local: a flight node that joins later gets them); run_id is set
+  // by the bridge. A restored run puts the flight state of its checkpoint into
+  // limits.restore_flight_state: the flight node restores it instead of calling flight_init().
   void publish_limits(const HardwareLimitsData& limits);
   // Sensors{k}; the run_id is set by the bridge.
   void publish_sensors(const SensorsData& sensors);

@@ -58,8 +58,13 @@
  * ringing, and feeding that back made the ringing grow.)
  * The resistance follows from the tether current estimated as I_w = potdrop_w / R_w(previous).
  * Turning and inclined-thrust modes are not implemented by this example.
+ *
+ * State hook. Every static variable below is saved by flight_state_save() (sc_state_transfer
+ * is the one description of the layout), so a checkpointed run restored in another process
+ * issues bitwise the same commands as an uninterrupted one.
  */
 #include <math.h>
+#include <string.h>
 
 #include "vesflight.h"
 
@@ -106,6 +111,54 @@ static double sc_capture_sum, sc_capture_time; /* [rad], [s] */
 static int sc_root_seen[SC_MAX_TETHERS];       /* the camera has seen root w */
 static double sc_ramp_start_s;                 /* start of the voltage ramp [s], < 0: not yet */
 static int sc_ramp_done;                       /* the gun is at SC_GUN_VOLTAGE_V */
+
+/* State layout (native byte order): header {magic, version, Nw} (unsigned int each), then the
+ * variables in the order of sc_state_transfer(): scalars, then each per-tether array for
+ * w = 0..Nw-1. */
+#define SC_STATE_MAGIC 0x53435354u /* "SCST" */
+#define SC_STATE_VERSION 1u
+#define SC_STATE_HEADER_BYTES (3 * sizeof(unsigned int))
+
+/* Moves the n bytes of the variable at var to out + *offset (save, out non-NULL) or from
+ * in + *offset (restore, in non-NULL); both NULL only counts. Advances *offset. */
+static void sc_transfer_bytes(unsigned char* out, const unsigned char* in, size_t* offset,
+                              void* var, size_t n) {
+  if (out != NULL) memcpy(out + *offset, var, n);
+  if (in != NULL) memcpy(var, in + *offset, n);
+  *offset += n;
+}
+
+/* Saves every state variable but Nw (it is in the header) for nw tethers to out, or restores
+ * them from in, after the header; returns the total state size [bytes] (both NULL: only it). */
+static size_t sc_state_transfer(unsigned char* out, const unsigned char* in, int nw) {
+  size_t at = SC_STATE_HEADER_BYTES;
+  const size_t n = (size_t)nw;
+#define SC_TRANSFER(var, count) \
+  sc_transfer_bytes(out, in, &at, (void*)(var), (count) * sizeof *(var))
+  SC_TRANSFER(&sc_have_prev, 1);
+  SC_TRANSFER(&sc_have_axis, 1);
+  SC_TRANSFER(sc_axis, 3);
+  SC_TRANSFER(sc_axis_sum, 3);
+  SC_TRANSFER(&sc_omega_target, 1);
+  SC_TRANSFER(&sc_gun_voltage_V, 1);
+  SC_TRANSFER(&sc_block_sum, 1);
+  SC_TRANSFER(&sc_block_time, 1);
+  SC_TRANSFER(&sc_prev_block_mean, 1);
+  SC_TRANSFER(&sc_capturing, 1);
+  SC_TRANSFER(&sc_capture_sum, 1);
+  SC_TRANSFER(&sc_capture_time, 1);
+  SC_TRANSFER(&sc_ramp_start_s, 1);
+  SC_TRANSFER(&sc_ramp_done, 1);
+  SC_TRANSFER(sc_prev_tip, n); /* n rows of 3 doubles */
+  SC_TRANSFER(sc_prev_offplane, n);
+  SC_TRANSFER(sc_have_prev_offplane, n);
+  SC_TRANSFER(sc_offvel_filtered, n);
+  SC_TRANSFER(sc_offvel_filtered_rate, n);
+  SC_TRANSFER(sc_resistance_Ohm, n);
+  SC_TRANSFER(sc_root_seen, n);
+#undef SC_TRANSFER
+  return at;
+}
 
 static double sc_dot(const double a[3], const double b[3]) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -356,4 +409,32 @@ void flight_step(void) {
     sc_prev_tip[w][1] = tip[w][1];
     sc_prev_tip[w][2] = tip[w][2];
   }
+}
+
+size_t flight_state_size(void) {
+  return sc_state_transfer(NULL, NULL, sc_nw);
+}
+
+int flight_state_save(void* buf, size_t size) {
+  unsigned int header[3];
+  if (buf == NULL || size != flight_state_size()) return -1;
+  header[0] = SC_STATE_MAGIC;
+  header[1] = SC_STATE_VERSION;
+  header[2] = (unsigned int)sc_nw;
+  memcpy(buf, header, sizeof header);
+  sc_state_transfer((unsigned char*)buf, NULL, sc_nw);
+  return 0;
+}
+
+int flight_state_restore(const void* buf, size_t size) {
+  unsigned int header[3];
+  if (buf == NULL || size < SC_STATE_HEADER_BYTES) return -1;
+  memcpy(header, buf, sizeof header);
+  if (header[0] != SC_STATE_MAGIC || header[1] != SC_STATE_VERSION) return -2;
+  if (header[2] > SC_MAX_TETHERS) return -3;
+  if (size != sc_state_transfer(NULL, NULL, (int)header[2])) return -1;
+  /* Valid: only now is anything changed. */
+  sc_nw = (int)header[2];
+  sc_state_transfer(NULL, (const unsigned char*)buf, sc_nw);
+  return 0;
 }

@@ -2,7 +2,8 @@
  * vesflight.h -- the vesvision flight-software C API (the seed's Table 2, VESVISION-v2).
  *
  * A flight algorithm is plain C99 code that includes this header, defines the two entry points
- * below and talks to the simulated E-sail only through these functions. The same algorithm runs
+ * below (and, to survive a checkpoint/restore of a run, the optional state hook) and talks to
+ * the simulated E-sail only through these functions. The same algorithm runs
  *   - in flight_node, a separate process that exchanges Sensors/Actuators with sim_node over DDS
  *     (lock-step or real time), built in or loaded with `flight_node --algorithm libmy.so`;
  *   - in-process inside sim_node (`--pacing free`), with bitwise identical commands.
@@ -27,6 +28,8 @@
  */
 #ifndef VESFLIGHT_H
 #define VESFLIGHT_H
+
+#include <stddef.h> /* size_t */
 
 #ifdef __cplusplus
 extern "C" {
@@ -54,6 +57,32 @@ void flight_init(void);
  * Read sensors with get_*, command with set_*. Must return promptly (in lock-step the
  * simulation waits for it; in real time a late step delays the commands). Required. */
 void flight_step(void);
+
+/* ---- optional state hook: checkpoint/restore of a run -----------------------------------------
+ * A simulation run can be checkpointed and restored later (in another process); the restored
+ * run gives bitwise the same outputs as an uninterrupted one only if the algorithm's state comes
+ * back too. An algorithm that keeps state between steps (static variables) therefore defines
+ * all three functions below, or none: then a restored run calls flight_init() again and
+ * continues with a freshly initialised algorithm. Defining only some is an error
+ * (flight_node --algorithm names what is missing).
+ * What to save: every static variable that influences future commands (filters, phases,
+ * flags, captured targets, ...), with a small magic/version header so restore can recognise
+ * its own bytes. The bytes are opaque to the simulator and stay on this kind of machine.
+ * They are called between steps (never during flight_init()/flight_step()): get_* return NaN
+ * or VES_EUNAVAIL there and nothing can be commanded. */
+
+/* Number of bytes flight_state_save() needs now (may depend on the state, e.g. on Nw). */
+size_t flight_state_size(void);
+
+/* Writes the state into buf (size = flight_state_size()). Returns 0, or a negative error code
+ * (e.g. size too small); the state itself is left unchanged. */
+int flight_state_save(void* buf, size_t size);
+
+/* Replaces the state with one written by flight_state_save() (possibly of another process):
+ * afterwards flight_step() continues exactly where the saved run would have. Returns 0, or a
+ * negative error code if the bytes are not a state it understands (wrong size, magic or
+ * version); then nothing is changed. flight_init() is not called after a restore. */
+int flight_state_restore(const void* buf, size_t size);
 
 /* ---- time and sensors -------------------------------------------------------------------- */
 
@@ -140,8 +169,9 @@ int set_extrareel_speed(int w, double v, double t);
 /* Reel out dL [m] of tether w (negative: reel in) in about t [s] (t not positive or too short:
  * as fast as the hardware allows). Before, the mode is usually 1; if not, set_reel_speed(w,0,0)
  * is implicitly executed first. During, mode 4; after, mode 1. Returns VES_OK, VES_CLAMPED if
- * the speed limits forbid reeling in that direction (sent; the sim only stops the reel), VES_EINVAL, VES_EINDEX, VES_EUNAVAIL if the tether is known to be cut (not sent).
- * The sim's own answer (also for a dL beyond what the reel holds) is in the events file. */
+ * the speed limits forbid reeling in that direction (sent; the sim only stops the reel),
+ * VES_EINVAL, VES_EINDEX, VES_EUNAVAIL if the tether is known to be cut (not sent). The sim's own
+ * answer (also for a dL beyond what the reel holds) is in the events file. */
 int change_tether_length(int w, double dL, double t);
 
 /* As change_tether_length for extra tether w. VES_EUNAVAIL without extra tethers. */

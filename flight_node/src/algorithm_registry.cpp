@@ -3,6 +3,7 @@
 
 #include <dlfcn.h>
 
+#include <cstddef>
 #include <stdexcept>
 
 // The built-in copies of flight_node/algorithms/*.c are compiled with their entry points
@@ -10,8 +11,14 @@
 extern "C" {
 void ves_builtin_constant_voltage_init(void);
 void ves_builtin_constant_voltage_step(void);
+std::size_t ves_builtin_constant_voltage_state_size(void);
+int ves_builtin_constant_voltage_state_save(void* buf, std::size_t size);
+int ves_builtin_constant_voltage_state_restore(const void* buf, std::size_t size);
 void ves_builtin_spin_control_init(void);
 void ves_builtin_spin_control_step(void);
+std::size_t ves_builtin_spin_control_state_size(void);
+int ves_builtin_spin_control_state_save(void* buf, std::size_t size);
+int ves_builtin_spin_control_state_restore(const void* buf, std::size_t size);
 }
 
 namespace ves::flight {
@@ -20,9 +27,19 @@ namespace {
 
 std::vector<Algorithm> builtins() {
   return {
-      {"constant_voltage", &ves_builtin_constant_voltage_init, &ves_builtin_constant_voltage_step},
-      {"spin_control", &ves_builtin_spin_control_init, &ves_builtin_spin_control_step},
+      {"constant_voltage", &ves_builtin_constant_voltage_init, &ves_builtin_constant_voltage_step,
+       &ves_builtin_constant_voltage_state_size, &ves_builtin_constant_voltage_state_save,
+       &ves_builtin_constant_voltage_state_restore},
+      {"spin_control", &ves_builtin_spin_control_init, &ves_builtin_spin_control_step,
+       &ves_builtin_spin_control_state_size, &ves_builtin_spin_control_state_save,
+       &ves_builtin_spin_control_state_restore},
   };
+}
+
+// dlsym as a function pointer of type F (POSIX: a data pointer from dlsym converts to one).
+template <typename F>
+F symbol(void* handle, const char* name) {
+  return reinterpret_cast<F>(::dlsym(handle, name));
 }
 
 bool looks_like_path(const std::string& s) {
@@ -56,13 +73,22 @@ Algorithm find_algorithm(const std::string& name_or_path) {
   }
   Algorithm a;
   a.name = name_or_path;
-  // POSIX: a data pointer from dlsym converts to a function pointer.
-  a.step = reinterpret_cast<void (*)(void)>(::dlsym(handle, "flight_step"));
-  a.init = reinterpret_cast<void (*)(void)>(::dlsym(handle, "flight_init"));
+  a.step = symbol<decltype(a.step)>(handle, "flight_step");
+  a.init = symbol<decltype(a.init)>(handle, "flight_init");
+  a.state_size = symbol<decltype(a.state_size)>(handle, "flight_state_size");
+  a.state_save = symbol<decltype(a.state_save)>(handle, "flight_state_save");
+  a.state_restore = symbol<decltype(a.state_restore)>(handle, "flight_state_restore");
   if (a.step == nullptr) {
     ::dlclose(handle);
     throw std::invalid_argument("ves::flight::find_algorithm: '" + name_or_path +
                                 "' does not export flight_step()");
+  }
+  const std::string missing = missing_state_hook_functions(a);
+  if (!missing.empty()) {
+    ::dlclose(handle);
+    throw std::invalid_argument("ves::flight::find_algorithm: '" + name_or_path +
+                                "' exports only part of the state hook: " + missing +
+                                " missing (export all three flight_state_* functions or none)");
   }
   return a;  // the handle stays open: the algorithm's code must outlive every runner
 }

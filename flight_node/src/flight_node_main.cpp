@@ -2,6 +2,8 @@
 //
 //   lock-step: for each Sensors{k}: flight_step(), publish Actuators{k}  (deterministic)
 //   realtime:  every dt_flightalgo / speed wall seconds, flight_step() on the newest Sensors
+// A new sim run (a new run_id in HardwareLimits or Sensors) starts the algorithm anew, or, if
+// its HardwareLimits carry restore_flight_state, restores that state (a restored checkpoint).
 //
 // Exit codes: 0 the sim finished the run, 1 error, 2 bad command line, 3 the sim disappeared
 // (with --on-sim-lost exit), 4 no sim within --wait-timeout, 130 interrupted.
@@ -16,6 +18,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "algorithm_registry.hpp"
 #include "flight_bridge.hpp"
@@ -151,7 +154,7 @@ class FlightNode {
     next_realtime_tick_ = Clock::now();
     for (;;) {
       ves::HardwareLimitsData limits;
-      if (bridge_.take_limits(limits)) runner_.set_limits(limits);
+      if (bridge_.take_limits(limits)) apply_limits(limits);
       const Millis slice = options_.realtime ? realtime_slice() : Millis(500);
       const auto result = bridge_.wait_sensors(slice, sensors_);
       if (result == FlightBridge::WaitResult::kStopped) return finish(kExitInterrupted);
@@ -174,6 +177,7 @@ class FlightNode {
         runner_.reset();
         have_sensors_ = false;
         run_id_ = 0;
+        limits_run_id_ = 0;
         wait_started_ = Clock::now();
         say_waiting();
       } else if (!bridge_.sim_seen() && options_.wait_timeout_s >= 0 &&
@@ -206,20 +210,67 @@ class FlightNode {
            options_.dds.domain_id, options_.dds.partition.c_str(), options_.dds.profile.c_str());
   }
 
+  // New HardwareLimits: the runner clamps with them; a run_id the node has not flown starts
+  // that run (limits without a run_id leave that to the Sensors). Throws std::invalid_argument
+  // for bad limits, std::runtime_error if the run's flight state cannot be restored.
+  void apply_limits(const ves::HardwareLimitsData& limits) {
+    runner_.set_limits(limits);
+    limits_run_id_ = limits.run_id;
+    if (limits.run_id != 0 && limits.run_id != run_id_)
+      start_run(limits.run_id, limits.restore_flight_state);
+  }
+
+  // The algorithm's state for a new run: restored from `restore_state` if it is non-empty and
+  // the algorithm has the hook, else a fresh start (flight_init() at the next step).
+  void start_run(std::uint64_t run_id, const std::vector<std::uint8_t>& restore_state) {
+    const auto id = static_cast<unsigned long long>(run_id);
+    const char* name = runner_.algorithm().name.c_str();
+    run_id_ = run_id;
+    run_announced_ = false;
+    if (restore_state.empty()) {
+      runner_.reset();  // flight_init() again
+      return;
+    }
+    if (!runner_.has_state_hook()) {
+      runner_.reset();
+      std::fprintf(stderr,
+                   "flight_node: sim_node run %016llx is a restored run, but algorithm '%s' has "
+                   "no state hook (flight_state_size/_save/_restore): the run continues with a "
+                   "freshly initialised algorithm (flight_init() at the next tick)\n",
+                   id, name);
+      return;
+    }
+    try {
+      runner_.restore_state(restore_state);
+    } catch (const std::invalid_argument& e) {
+      char run[32];
+      std::snprintf(run, sizeof run, "%016llx", id);
+      throw std::runtime_error(
+          std::string("cannot restore HardwareLimits.restore_flight_state of sim_node run ") + run +
+          ": " + e.what());
+    }
+    inform("flight_node: restored the flight state of '%s' (%zu bytes) for sim_node run %016llx\n",
+           name, restore_state.size(), id);
+  }
+
   // Runs the algorithm on sensors_ and publishes the answer. False on a fatal error.
   bool step_once() {
-    if (!runner_.has_limits() && !wait_for_limits()) {
+    // The limits must be this run's: a sim that stamps its limits with its run_id may deliver
+    // them after its first Sensors, and a restored run's flight state comes with them.
+    const bool limits_of_other_run = limits_run_id_ != 0 && limits_run_id_ != sensors_.run_id;
+    if ((!runner_.has_limits() || limits_of_other_run) && !wait_for_limits(sensors_.run_id)) {
       std::fprintf(stderr,
-                   "flight_node: Sensors arrived but no HardwareLimits within 30 s; "
-                   "is the sim publishing ves/limits?\n");
+                   "flight_node: Sensors of sim_node run %016llx arrived but no HardwareLimits "
+                   "of that run within 30 s; is the sim publishing ves/limits?\n",
+                   static_cast<unsigned long long>(sensors_.run_id));
       return false;
     }
-    if (sensors_.run_id != run_id_) {
+    if (sensors_.run_id != run_id_) start_run(sensors_.run_id, {});  // limits without run_id
+    if (!run_announced_) {
       inform("flight_node: running '%s' for sim_node run %016llx (from tick %llu)\n",
              runner_.algorithm().name.c_str(), static_cast<unsigned long long>(sensors_.run_id),
              static_cast<unsigned long long>(sensors_.tick));
-      runner_.reset();  // a new run: flight_init() again
-      run_id_ = sensors_.run_id;
+      run_announced_ = true;
     }
     try {
       bridge_.publish_actuators(runner_.step(sensors_));
@@ -231,15 +282,16 @@ class FlightNode {
     return true;
   }
 
-  bool wait_for_limits() {
+  // Waits up to 30 s for HardwareLimits of run `run_id` (or without a run_id).
+  bool wait_for_limits(std::uint64_t run_id) {
     const auto start = Clock::now();
     const auto deadline = start + Millis(30000);
     bool said = false;
     ves::HardwareLimitsData limits;
     while (Clock::now() < deadline && !bridge_.request_stop_flag().load()) {
       if (bridge_.take_limits(limits)) {
-        runner_.set_limits(limits);
-        return true;
+        apply_limits(limits);
+        if (limits_run_id_ == 0 || limits_run_id_ == run_id) return true;
       }
       if (!said && Clock::now() - start > Millis(2000)) {
         std::fprintf(stderr, "flight_node: Sensors arrive but no HardwareLimits yet; waiting\n");
@@ -302,7 +354,9 @@ class FlightNode {
   ves::flight::FlightRunner runner_;
   ves::SensorsData sensors_;
   bool have_sensors_ = false;
-  std::uint64_t run_id_ = 0;
+  std::uint64_t run_id_ = 0;         // the run the algorithm's state belongs to
+  std::uint64_t limits_run_id_ = 0;  // the run of the runner's limits (0: not given)
+  bool run_announced_ = false;       // "running ... for sim_node run" printed for run_id_
   std::uint64_t ticks_ = 0;
   std::uint64_t overruns_ = 0;
   Clock::time_point wait_started_;
