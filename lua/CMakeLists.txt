@@ -1,5 +1,5 @@
-# Lua 5.4 bindings of the bodies engine (VESVISION-v3, seed Tables 3-4), the model runner and
-# its small driver ves_lua_run. Outside the physics core.
+# Lua 5.4 bindings of the bodies engine (VESVISION-v3, seed Tables 3-4) and the model runner
+# (script, keys, dumps, built-in output). Outside the physics core.
 
 # lua/lib/vector.lua is embedded so that Vector is preloaded without any search path.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/lib/vector.lua VES_VECTOR_LUA)
@@ -15,6 +15,3 @@ target_include_directories(ves_lua PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ves_lua PUBLIC ves_bodies ves_io ves_environment PkgConfig::LUA)
 ves_target_warnings(ves_lua)
 
-add_executable(ves_lua_run tools/ves_lua_run.cpp)
-target_link_libraries(ves_lua_run PRIVATE ves_lua)
-ves_target_warnings(ves_lua_run)

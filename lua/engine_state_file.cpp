@@ -108,6 +108,12 @@ std::string model_signature(const ModelSnapshot& model) {
 void write_engine_state(const std::string& path, const EngineState& s, const ScriptStrings& strings,
                         const std::string& model_source) {
   io::StateFileWriter w(path);
+  put_engine_state(w, s, strings, model_source);
+  w.commit();
+}
+
+void put_engine_state(io::StateFileWriter& w, const EngineState& s, const ScriptStrings& strings,
+                      const std::string& model_source) {
   w.put_attribute("format", kFormat);
   w.put_attribute("format_version", kFormatVersion);
   w.put_attribute("model_signature", model_signature(s.model));
@@ -200,12 +206,17 @@ void write_engine_state(const std::string& path, const EngineState& s, const Scr
 
   w.put_string("info_string", strings.info_string);
   w.put_string("window_title", strings.window_title);
-  w.commit();
 }
 
 EngineState read_engine_state(const std::string& path, const std::string& expected_signature,
                               ScriptStrings* strings) {
   io::StateFileReader r(path);
+  return get_engine_state(r, expected_signature, strings);
+}
+
+EngineState get_engine_state(const io::StateFileReader& r, const std::string& expected_signature,
+                             ScriptStrings* strings) {
+  const std::string& path = r.path();
   r.require_string_attribute("format", kFormat);
   const std::int64_t version = r.get_int64_attribute("format_version");
   if (version != kFormatVersion)

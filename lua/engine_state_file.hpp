@@ -12,6 +12,7 @@
 
 #include <string>
 
+#include "io/state_file.hpp"
 #include "physics/bodies/bodies_engine.hpp"
 
 namespace ves::lua {
@@ -30,6 +31,13 @@ std::string model_signature(const ModelSnapshot& model);
 // Writes `state` to `path` (replacing it atomically). Throws ves::io::StateFileError.
 void write_engine_state(const std::string& path, const EngineState& state,
                         const ScriptStrings& strings, const std::string& model_source);
+
+// The same into / out of an open state file (a sim_node checkpoint holds it with the run's own
+// variables).
+void put_engine_state(io::StateFileWriter& w, const EngineState& state,
+                      const ScriptStrings& strings, const std::string& model_source);
+EngineState get_engine_state(const io::StateFileReader& r, const std::string& expected_signature,
+                             ScriptStrings* strings);
 
 // Reads `path`. If expected_signature is not empty, the file's signature must equal it.
 // Throws ves::io::StateFileError (kind and message name what is wrong).

@@ -1,8 +1,7 @@
-// The model runner of VESVISION-v3: loads a Lua model script, runs it, then steps the bodies
-// engine every dt (vesPeriodicTask before each integration) until tmax, with built-in output,
-// keypress delivery, dump/restore, clean ends on SIGINT/SIGTERM and blow-up handling.
-// `sim_node --model FILE.lua ...` calls run_model_main(); its options are in model_usage() and
-// docs/lua_api.md.
+// The Lua side of a VESVISION-v3 model: a Lua state with the vesvision bindings, the script's
+// model, keypress delivery (vesKeypressHandler, then the key table), dump/restore and the
+// built-in body output. The run itself (stepping every dt, pacing, events, checkpoints) is
+// sim_node's run layer (sim_node/app/bodies_simulation.hpp, pacer.hpp).
 #pragma once
 
 #include <functional>
@@ -14,41 +13,46 @@
 #include <vector>
 
 #include "io/key_bindings.hpp"
+#include "io/timeseries_writer.hpp"
 #include "vesvision_lua.hpp"
 
 struct lua_State;
 
-namespace ves::io {
-class TimeSeriesWriter;
-}
-
 namespace ves::lua {
 
-struct RunOptions {
-  std::string model_path;                   // the script
-  std::optional<double> tmax_s;             // --tmax: overrides the script's vesSetParams tmax
-  std::string output_path;                  // --output: built-in time series ("" = none)
+// What the built-in time series of a Lua model holds (options output, output_format,
+// output_bodies, output_forces, dt_output of sim_node).
+struct BodyOutputOptions {
+  std::string model_path;                   // for the file's title
+  std::string output_path;                  // FILE.csv -> CSV, FILE.nc -> netCDF, else both
   std::string output_format;                // csv | netcdf | both; "" = from the file extension
-  std::vector<std::string> output_bodies;   // --output-bodies: global names or ids; empty = all
-  std::vector<std::string> output_forces;   // --output-forces: global names (tension columns)
-  std::optional<double> output_interval_s;  // --output-interval; default: dt
-  std::string restore_path;                 // --restore: vesRestoreState after the script ran
-  std::string dump_path;                    // --dump: state at the end (also after a signal)
-  std::string blowup_dump_path;             // --blowup-dump; default MODEL_blowup.nc
-  // --key T:K: key K (one character, or a key name of io/key_bindings.hpp such as "Esc",
-  // "Left") delivered at the first tick >= T.
-  std::vector<std::pair<double, std::string>> keys;
-  bool quiet = false;  // --quiet: no progress/summary lines
+  std::vector<std::string> output_bodies;   // global names or ids; empty = all
+  std::vector<std::string> output_forces;   // global names (tension columns)
+  std::optional<double> output_interval_s;  // default: the model's dt
+  std::optional<io::TimeSeriesResume> resume;  // continue the files of a checkpointed run
 };
 
-// Exit statuses of run() / run_model_main().
-enum RunStatus : int {
-  kRunOk = 0,
-  kRunScriptError = 1,  // syntax/runtime error of the script, bad option values
-  kRunUsageError = 2,   // bad command line
-  kRunBlowUp = 3,       // NaN / step size underflow; the last good state was dumped
-  // 128 + signal number after SIGINT / SIGTERM
+// The built-in output: chosen bodies' state and chosen forces' tension at an interval.
+struct BodyOutput {
+  struct BodyColumns {
+    BodyHandle body;
+    bool rigid = false;
+    std::size_t r = 0, v = 0, q = 0, L = 0;
+  };
+  struct ForceColumn {
+    ForceHandle force;
+    std::size_t column = 0;
+  };
+  std::unique_ptr<io::TimeSeriesWriter> writer;
+  std::vector<BodyColumns> bodies;
+  std::vector<ForceColumn> forces;
+  double interval_s = 0.0;
+  double next_time_s = 0.0;
+  void record(const BodiesEngine& engine);
 };
+// Resolves the names in the script's globals (std::invalid_argument naming a bad one).
+std::unique_ptr<BodyOutput> make_body_output(lua_State* L, BodiesEngine& engine,
+                                             const BodyOutputOptions& options);
 
 class ModelRunner {
  public:
@@ -77,10 +81,7 @@ class ModelRunner {
   bool handle_key(const std::string& key);
   bool handle_key(char key) { return handle_key(std::string(1, key)); }
   const io::UserRequestState& user_requests() const { return user_requests_; }
-
-  // The whole run (load, optional restore, loop, output, final dump); prints errors to the log
-  // and returns a RunStatus (or 128 + signal).
-  int run(const RunOptions& options);
+  io::UserRequestState& mutable_user_requests() { return user_requests_; }
 
   // Stepping for hosts and tests: one engine step, or steps until time() >= t_end_s.
   void step();
@@ -89,19 +90,9 @@ class ModelRunner {
   void dump_state(const std::string& path) const;
   void restore_state(const std::string& path);
 
-  // A host's per-tick hook (sim_node's pacing and DDS wrapper, sim_node/app/lua_session.hpp):
-  // run() calls it at every tick, after the --key keys and the output record of that tick and
-  // before the end test and the step, so at t = start, start + dt, ..., and at tmax. It may
-  // sleep (pacing), call handle_key() and read engine()/context(). Its exceptions end the run
-  // like a script error (status kRunScriptError); request_stop() ends it cleanly. While it
-  // sleeps it should watch pending_signal() so SIGINT/SIGTERM end the run at once.
-  using TickHook = std::function<void(ModelRunner& runner)>;
-  void set_tick_hook(TickHook hook) { tick_hook_ = std::move(hook); }
-  // The SIGINT/SIGTERM number received during run(), 0 if none.
-  static int pending_signal();
-
-  void request_stop() { stop_requested_ = true; }
-  bool stop_requested() const { return stop_requested_; }
+  // Async-signal-safe: makes Lua code that is running now (or the next Lua call) raise the
+  // error "interrupted by a signal", so a script busy in a loop gives up (as lua.c does).
+  static void interrupt_async();
 
   BodiesEngine& engine() { return context_->engine; }
   ModelContext& context() { return *context_; }
@@ -113,17 +104,7 @@ class ModelRunner {
   std::ostream& log_;
   std::unique_ptr<ModelContext> context_;
   lua_State* L_ = nullptr;
-  bool stop_requested_ = false;
-  TickHook tick_hook_;
   io::UserRequestState user_requests_;
 };
-
-// The command-line options (also printed by --help).
-std::string model_usage(const char* program);
-// Parses argv (everything after the program name; "--model" may be omitted before FILE).
-// Returns false and fills *error on bad input.
-bool parse_run_options(int argc, char** argv, RunOptions* options, std::string* error);
-// `sim_node --model FILE.lua [options]`: parses, runs, returns the exit status.
-int run_model_main(int argc, char** argv);
 
 }  // namespace ves::lua

@@ -9,6 +9,7 @@
 #include "environment/solar_wind_epoch.hpp"
 #include "environment/string_rig_environment.hpp"
 #include "flight_commands.hpp"
+#include "string_rig_checkpoint.hpp"
 #include "vesflight.h"
 
 namespace ves::app {
@@ -124,7 +125,8 @@ HardwareLimitsData hardware_limits(const io::SimOptions& o) {
   return l;
 }
 
-StringSimulation::StringSimulation(const io::SimOptions& options, bool write_outputs)
+StringSimulation::StringSimulation(const io::SimOptions& options, bool write_outputs,
+                                   const io::StateFileReader* restore)
     : options_(options),
       limits_(hardware_limits(options)),
       noise_rng_(static_cast<std::uint64_t>(options.seed) ^ 0x5eed5e45021ull),
@@ -149,8 +151,9 @@ StringSimulation::StringSimulation(const io::SimOptions& options, bool write_out
       make_planet_environment(options.gravitygradient, options.gravitygradient_alt));
 
   // A missing default event file is fine; a named one must exist (io/event_script).
-  events_ = io::load_event_script(options.eventfile, options.eventfile != "SDF.ves");
-  events_.check_tether_indices(options.Nw);
+  script_ = io::with_events(io::load_event_script(options.eventfile, options.eventfile != "SDF.ves"),
+                            io::parse_key_option(options.key));
+  script_.check_tether_indices(options.Nw);
 
   if (write_outputs) {
     const int nw = options.Nw;
@@ -211,30 +214,98 @@ StringSimulation::StringSimulation(const io::SimOptions& options, bool write_out
     to.attributes = {{"engine", "string"},
                      {"frame", "Sun-spacecraft: +x anti-sunward, +z ecliptic north"},
                      {"solar_wind", wind_->description()}};
+    if (restore) {
+      const std::vector<std::int64_t> at = restore->get_int64s("sim.output_int", {3});
+      io::TimeSeriesResume r;
+      r.records = static_cast<std::size_t>(at[0]);
+      r.csv_bytes = static_cast<std::uint64_t>(at[1]);
+      r.csv_fnv1a64 = static_cast<std::uint64_t>(at[2]);
+      r.last_time_s = restore->get_doubles("sim.output_real", {3})[0];
+      to.resume = r;
+    }
     writer_ = std::make_unique<io::TimeSeriesWriter>(to, cols);
-
-    events_path_ = options.output + ".events.csv";
-    events_file_.reset(std::fopen(events_path_.c_str(), "w"));
-    if (!events_file_)
-      throw std::invalid_argument("StringSimulation: cannot write the events file '" +
-                                  events_path_ + "' (option output)");
-    std::fputs("time_s,kind,text,source\n", events_file_.get());
-    std::fflush(events_file_.get());
+    events_ = EventLog(options.output + ".events.csv", restore);
   }
+  if (restore) restore_checkpoint(*restore);
 }
 
-namespace {
-// One CSV field: quoted when it holds a comma, a quote or a line break (RFC 4180).
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
+std::string StringSimulation::banner() const {
+  const io::SimOptions& o = options_;
+  return "sim_node: string engine, " + std::to_string(o.Nw) + " tethers x " +
+         std::to_string(o.Np) + " points, L0init " + number_text(o.L0init) + " m, pacing " +
+         o.pacing + ", tmax " + (o.tmax < 0 ? std::string("infinite") : number_text(o.tmax) + " s") +
+         "\nsim_node: solar wind: " + wind_->description() + "\n";
 }
-}  // namespace
+
+void StringSimulation::save_checkpoint(io::StateFileWriter& w) {
+  io::TimeSeriesResume out;
+  if (writer_) out = writer_->resume_point();
+  w.put_int64s("sim.output_int",
+               {static_cast<std::int64_t>(out.records), static_cast<std::int64_t>(out.csv_bytes),
+                static_cast<std::int64_t>(out.csv_fnv1a64)});
+  events_.save_checkpoint(w);
+  w.put_doubles("sim.output_real", {out.last_time_s, next_output_s_, last_record_s_});
+  w.put_int64s("sim.ints",
+               {static_cast<std::int64_t>(records_), record_pending_ ? 1 : 0, clamped_commands_,
+                requests_.damping_mode ? 1 : 0, requests_.turning_mode,
+                requests_.inclined_thrust_maximisation ? 1 : 0, requests_.tether0_cut ? 1 : 0,
+                static_cast<std::int64_t>(script_.delivered_count()),
+                static_cast<std::int64_t>(script_.fingerprint())});
+  w.put_string("sim.message", message_);
+  std::ostringstream rng;
+  rng << noise_rng_ << "\n" << normal_;
+  w.put_string("sim.noise_rng", rng.str());
+  w.put_int64s("sim.flight_codes", std::vector<std::int64_t>(flight_codes_.last_code.begin(),
+                                                             flight_codes_.last_code.end()));
+  std::vector<double> history;
+  for (const ThrustSampleData& t : thrust_history_)
+    history.insert(history.end(), {t.time_s, t.thrust_N, t.gun_voltage_V});
+  w.put_doubles("sim.thrust_history", history, {thrust_history_.size(), 3});
+  w.put_string("sim.solar_wind", wind_->description());
+  put_rig_state(w, rig_->state());
+}
+
+void StringSimulation::restore_checkpoint(const io::StateFileReader& r) {
+  using Kind = io::StateFileError::Kind;
+  const std::string wind = r.get_string("sim.solar_wind");
+  if (wind != wind_->description())
+    throw io::StateFileError(Kind::kSignatureMismatch,
+                             "checkpoint '" + r.path() + "' was run with the solar wind \"" +
+                                 wind + "\", this run has \"" + wind_->description() + "\"");
+  const std::vector<std::int64_t> ints = r.get_int64s("sim.ints", {9});
+  if (static_cast<std::uint64_t>(ints[8]) != script_.fingerprint())
+    throw io::StateFileError(Kind::kSignatureMismatch,
+                             "checkpoint '" + r.path() + "' was run with another event script "
+                             "than '" + options_.eventfile + "' holds now");
+  StringRigState state = rig_->state();
+  get_rig_state(r, state);
+  rig_->restore_state(state);
+  const std::vector<double> real = r.get_doubles("sim.output_real", {3});
+  next_output_s_ = real[1];
+  last_record_s_ = real[2];
+  records_ = static_cast<std::size_t>(ints[0]);
+  record_pending_ = ints[1] != 0;
+  clamped_commands_ = static_cast<int>(ints[2]);
+  requests_.damping_mode = ints[3] != 0;
+  requests_.turning_mode = static_cast<std::int32_t>(ints[4]);
+  requests_.inclined_thrust_maximisation = ints[5] != 0;
+  requests_.tether0_cut = ints[6] != 0;
+  script_.set_delivered_count(static_cast<std::size_t>(ints[7]));
+  message_ = r.get_string("sim.message");
+  std::istringstream rng(r.get_string("sim.noise_rng"));
+  rng >> noise_rng_ >> normal_;
+  if (!rng)
+    throw io::StateFileError(Kind::kCorrupt,
+                             "checkpoint '" + r.path() + "': sim.noise_rng is not a random state");
+  const std::vector<std::int64_t> codes =
+      r.get_int64s("sim.flight_codes", {flight_codes_.last_code.size()});
+  flight_codes_.last_code.assign(codes.begin(), codes.end());
+  const std::vector<double> history = r.get_doubles("sim.thrust_history");
+  thrust_history_.clear();
+  for (std::size_t i = 0; i + 2 < history.size(); i += 3)
+    thrust_history_.push_back({history[i], history[i + 1], history[i + 2]});
+}
+
 
 double StringSimulation::noisy(double value, double rel) {
   if (options_.sensor_noise <= 0.0 || !std::isfinite(value)) return value;
@@ -338,21 +409,7 @@ int StringSimulation::apply(const ActuatorsData& a) {
 
 void StringSimulation::record_event(const std::string& kind, const std::string& text,
                                     const std::string& source) {
-  EventData e;
-  e.time_s = rig_->get_time();
-  e.kind = kind;
-  // Key answers carry exactly the key (viewers match it); other events name their source.
-  const bool key_answer = kind == "key_handled" || kind == "key_unhandled";
-  e.text = source.empty() || key_answer ? text : text + " [" + source + "]";
-  pending_events_.push_back(e);
-  if (events_file_) {
-    char time_text[32];
-    std::snprintf(time_text, sizeof time_text, "%.17g", e.time_s);
-    const std::string line = std::string(time_text) + "," + csv_field(kind) + "," +
-                             csv_field(text) + "," + csv_field(source) + "\n";
-    std::fputs(line.c_str(), events_file_.get());
-    std::fflush(events_file_.get());  // a killed run keeps every event so far
-  }
+  events_.record(rig_->get_time(), kind, text, source);
 }
 
 void StringSimulation::note_event(const std::string& kind, const std::string& text,
@@ -361,9 +418,7 @@ void StringSimulation::note_event(const std::string& kind, const std::string& te
 }
 
 std::vector<EventData> StringSimulation::take_events() {
-  std::vector<EventData> out;
-  out.swap(pending_events_);
-  return out;
+  return events_.take();
 }
 
 void StringSimulation::handle_key(const std::string& key, const std::string& source) {
@@ -444,7 +499,7 @@ void StringSimulation::apply_command_event(const io::Event& e) {
 
 bool StringSimulation::handle_due_events(double t_s) {
   bool go_on = true;
-  const io::EventScript::Range due = events_.pop_due(t_s);
+  const io::EventScript::Range due = script_.pop_due(t_s);
   if (!due.empty()) write_pending_record();
   for (const io::Event& e : due) {
     record_event("script", e.command_text(), e.where());
@@ -566,7 +621,7 @@ void StringSimulation::write_pending_record() {
   write_record();
 }
 
-SceneData StringSimulation::scene(std::uint64_t tick) const {
+SceneData StringSimulation::scene(std::uint64_t tick) {
   SceneData sc;
   sc.tick = tick;
   sc.time_s = rig_->get_time();

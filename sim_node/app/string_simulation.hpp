@@ -1,8 +1,9 @@
 // StringSimulation: one string-engine run as sim_node drives it — the rig, its solar wind, the
 // virtual sensors of seed Table 2, the application of flight commands (clamped: the sim is the
 // authority on hardware limits), the user requests from viewers and event scripts, the scene
-// for viewers and the time-series output. No DDS here: the pacing loop (run_string.cpp) moves
-// Sensors and Actuators between this class and a flight algorithm, in-process or over DDS.
+// for viewers and the time-series output, and its part of a checkpoint. No DDS here: the run
+// layer (pacer.hpp) moves Sensors and Actuators between this class and a flight algorithm,
+// in-process or over DDS.
 #pragma once
 
 #include <cstdint>
@@ -22,6 +23,8 @@
 #include "io/timeseries_writer.hpp"
 #include "messages.hpp"
 #include "physics/string/string_rig.hpp"
+#include "event_log.hpp"
+#include "sim_engine.hpp"
 
 namespace ves::app {
 
@@ -30,57 +33,68 @@ StringRigParams string_rig_params(const io::SimOptions& o);
 // The hardware limits a flight node is told (and the sim clamps to).
 HardwareLimitsData hardware_limits(const io::SimOptions& o);
 
-class StringSimulation {
+class StringSimulation final : public SimEngine {
  public:
   // Builds the rig, the solar wind, the event script and the output files. Throws
   // std::invalid_argument / io::OptionError / SolarWindDataMissing / io::EventScriptError with
-  // a message for the user.
-  explicit StringSimulation(const io::SimOptions& options, bool write_outputs = true);
+  // a message for the user. With `restore`, the state of the checkpoint is taken over and the
+  // output files continue from where the checkpoint left them (io::StateFileError, or
+  // std::runtime_error naming the file, when they do not fit).
+  explicit StringSimulation(const io::SimOptions& options, bool write_outputs = true,
+                            const io::StateFileReader* restore = nullptr);
 
-  double time() const { return rig_->get_time(); }
+  const char* engine_name() const override { return "string"; }
+  std::string banner() const override;
+  double time() const override { return rig_->get_time(); }
+  double tick_s() const override { return options_.dt_flightalgo; }
+  double end_time_s() const override { return options_.tmax; }
+  bool has_flight_interface() const override { return true; }
+  void save_checkpoint(io::StateFileWriter& w) override;
   const io::SimOptions& options() const { return options_; }
   const StringRig& rig() const { return *rig_; }
-  const HardwareLimitsData& limits() const { return limits_; }
+  const HardwareLimitsData& limits() const override { return limits_; }
   const SolarWind& solar_wind() const { return *wind_; }
 
   // Virtual sensors at the current time, for tick k (docs/sensors.md).
-  SensorsData sensors(std::uint64_t tick);
+  SensorsData sensors(std::uint64_t tick) override;
   // Applies the commands of one tick in call order, clamped to the hardware limits. Returns the
   // number of commands that were clamped or rejected.
-  int apply(const ActuatorsData& actuators);
+  int apply(const ActuatorsData& actuators) override;
 
   // Events of the script due at or before t [s] (cut tether, requests, keys, commands); returns
   // false when a `stop` event was reached.
-  bool handle_due_events(double t_s);
+  bool handle_due_events(double t_s) override;
   // A key from a viewer or an event script (its default meaning; Lua models are elsewhere).
-  void handle_key(const std::string& key, const std::string& source);
+  void handle_key(const std::string& key, const std::string& source) override;
   const io::UserRequestState& requests() const { return requests_; }
   // Events that happened since the last call (for the Events topic and the log).
-  std::vector<EventData> take_events();
+  std::vector<EventData> take_events() override;
   // Records an event of the pacing loop (flight node lost / back, interrupted, ...): it goes to
   // the Events topic and to the events file like the simulation's own.
-  void note_event(const std::string& kind, const std::string& text, const std::string& source);
+  void note_event(const std::string& kind, const std::string& text,
+                  const std::string& source) override;
   // OUTPUT.events.csv ("" without outputs): one line per event, flushed as it happens.
-  const std::string& events_path() const { return events_path_; }
+  const std::string& events_path() const { return events_.path(); }
 
   // Advances the rig to t_end [s], writing output records at every multiple of dt_output. A
   // record due exactly at t_end is left pending: write_pending_record() writes it (the pacing
   // loop does so while the flight node computes its answer), and so does every call below that
   // can change the state, first, so a record always shows the state at its time.
-  void advance_to(double t_end_s);
-  void write_pending_record();
+  void advance_to(double t_end_s) override;
+  void write_pending_record() override;
 
   // Scene for viewers (positions relative to the spacecraft).
-  SceneData scene(std::uint64_t tick) const;
+  SceneData scene(std::uint64_t tick) override;
 
   // Writes the final record (if not on the grid) and closes the outputs.
-  void finish();
+  void finish() override;
   // A short summary of what was computed.
-  void print_summary(std::ostream& out) const;
+  void print_summary(std::ostream& out) const override;
   std::string output_files() const;
 
  private:
   void write_record();
+  void restore_checkpoint(const io::StateFileReader& r);
   void record_event(const std::string& kind, const std::string& text, const std::string& source);
   void apply_command_event(const io::Event& e);
   double noisy(double value, double rel);
@@ -90,22 +104,14 @@ class StringSimulation {
   HardwareLimitsData limits_;
   std::shared_ptr<SolarWind> wind_;
   std::unique_ptr<StringRig> rig_;
-  io::EventScript events_;
+  io::EventScript script_;
   io::UserRequestState requests_;
   std::unique_ptr<io::TimeSeriesWriter> writer_;
-  // Events file: time, kind, text, source (written and flushed at each event).
-  struct FileCloser {
-    void operator()(std::FILE* f) const {
-      if (f != nullptr) std::fclose(f);
-    }
-  };
-  std::unique_ptr<std::FILE, FileCloser> events_file_;
-  std::string events_path_;
+  EventLog events_;  // OUTPUT.events.csv
   double next_output_s_ = 0.0;
   double last_record_s_ = -1.0;
   // Gun and potentiometer settings (applied to the electric model).
   std::string message_;
-  std::vector<EventData> pending_events_;
   std::deque<ThrustSampleData> thrust_history_;
   std::mt19937_64 noise_rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};

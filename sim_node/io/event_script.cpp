@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -429,6 +430,45 @@ struct Fnv1a {
 };
 
 }  // namespace
+
+// ---- The key option ---------------------------------------------------------------------------
+
+std::vector<Event> parse_key_option(const std::string& text) {
+  std::vector<Event> out;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t comma = text.find(',', start);
+    if (comma == std::string::npos) comma = text.size();
+    const std::string item = text.substr(start, comma - start);
+    start = comma + 1;
+    if (item.empty()) continue;
+    const std::size_t colon = item.rfind(':');
+    const std::string key = colon == std::string::npos ? "" : item.substr(colon + 1);
+    char* end = nullptr;
+    const std::string time_text = colon == std::string::npos ? item : item.substr(0, colon);
+    const double t = std::strtod(time_text.c_str(), &end);
+    if (key.empty() || (key.size() > 1 && find_key_binding(key) == nullptr) || time_text.empty() ||
+        *end != '\0' || !std::isfinite(t) || t < 0)
+      throw EventScriptError("option key", 0,
+                             "'" + item +
+                                 "' is not T:K (a time >= 0 in seconds and one character, or a "
+                                 "key name such as Esc or Left)");
+    Event e;
+    e.time_s = t;
+    e.kind = EventKind::kKey;
+    e.text = key;
+    e.file = "option key";
+    out.push_back(e);
+  }
+  return out;
+}
+
+EventScript with_events(const EventScript& script, const std::vector<Event>& more) {
+  if (more.empty()) return script;
+  std::vector<Event> all = script.events();
+  all.insert(all.end(), more.begin(), more.end());
+  return EventScript(script.source_name(), std::move(all));
+}
 
 // ---- EventScriptError -------------------------------------------------------------------------
 

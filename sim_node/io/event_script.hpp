@@ -166,6 +166,13 @@ EventScript parse_event_script(const std::string& path, const EventParseOptions&
 EventScript load_event_script(const std::string& path, bool required,
                               const EventParseOptions& options = {});
 
+// The `key` option of sim_node: "T:K[,T:K...]" (T in seconds, K one character or a key name of
+// key_bindings.hpp such as Esc or Left) as key events from "option key". Throws
+// EventScriptError naming the bad item.
+std::vector<Event> parse_key_option(const std::string& text);
+// `script` with `more` events added (all sorted stably by time; the cursor at the start).
+EventScript with_events(const EventScript& script, const std::vector<Event>& more);
+
 // Applies a request event to `state`: kRequestDamping, kRequestTurning, kRequestInclinedThrust,
 // and kCutTether (which sets tether0_cut when it cuts tether 0; the caller also cuts the tether
 // in the physics). Returns whether the kind is one of these; other kinds leave `state` alone.

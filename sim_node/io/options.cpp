@@ -403,6 +403,46 @@ std::vector<OptionSpec> build_registry() {
   r.push_back(make("threads", &S::threads, "0", "",
                    "OpenMP threads (0: the OpenMP default, OMP_NUM_THREADS or all cores)", run,
                    ">= 0", int_in_range(0, kIntMax)));
+
+  // Added: checkpoints (docs/checkpoints.md).
+  const std::string cp = "Checkpoints (added by vesvision)";
+  r.push_back(make("checkpoint_every", &S::checkpoint_every, "0", "s",
+                   "Simulated time between checkpoints OUTPUT.checkpoint.nc (also written at the "
+                   "end and on SIGINT/SIGTERM); 0: no checkpoints",
+                   cp, ">= 0", non_negative()));
+  r.push_back(make("checkpoint_keep", &S::checkpoint_keep, "2", "",
+                   "Checkpoint files kept: OUTPUT.checkpoint.nc (newest), OUTPUT.checkpoint.1.nc, "
+                   "...",
+                   cp, ">= 1", int_in_range(1, 1000)));
+  r.push_back(make("restore", &S::restore, "", "",
+                   "Continue the run of this checkpoint file (its options are taken over; only "
+                   "tmax, pacing, speed, progress, threads, the DDS and checkpoint options may "
+                   "differ); the outputs are continued in place",
+                   cp));
+
+  // Added: bodies engine (Lua models).
+  const std::string lua = "Bodies engine: Lua models (added by vesvision; docs/lua_api.md)";
+  r.push_back(make("output_bodies", &S::output_bodies, "", "",
+                   "Bodies in the output: global names of body handles in the script (dotted "
+                   "paths such as tether.mass) or numeric ids, comma-separated; empty: all",
+                   lua));
+  r.push_back(make("output_forces", &S::output_forces, "", "",
+                   "Interaction forces (global names) whose tension [N] is written", lua));
+  r.push_back(make("dump", &S::dump, "", "",
+                   "State file (vesDumpState format) written at the end of the run, also after "
+                   "a signal",
+                   lua));
+  r.push_back(make("blowup_dump", &S::blowup_dump, "", "",
+                   "Where the last good state goes if the run blows up (empty: MODEL_blowup.nc "
+                   "in the working directory)",
+                   lua));
+  OptionSpec key = make("key", &S::key, "", "",
+                        "Scripted keys T:K (a time [s] and a character or key name such as Esc, "
+                        "Left), comma-separated or --key repeated; added to the event script as "
+                        "`T key K` (both engines)",
+                        run);
+  key.repeatable = true;
+  r.push_back(key);
   return r;
 }
 
@@ -527,6 +567,10 @@ std::vector<CommandLineItem> tokenize(int argc, const char* const* argv, bool* h
       *help = true;
       continue;
     }
+    if (arg.size() > 4 && arg.compare(arg.size() - 4, 4, ".lua") == 0 && arg[0] != '-') {
+      items.push_back({"model", true, arg, false});  // `sim_node model.lua`: the bodies engine
+      continue;
+    }
     if (arg.size() < 3 || arg.compare(0, 2, "--") != 0) {
       throw OptionError("command line: unexpected argument " + quote(arg) +
                         "; options are written --name=value, --name value or --flag "
@@ -536,6 +580,11 @@ std::vector<CommandLineItem> tokenize(int argc, const char* const* argv, bool* h
     const std::string body = arg.substr(2);
     const std::size_t eq = body.find('=');
     item.name = body.substr(0, eq);
+    // Dashes and underscores are the same in names (--output-format = --output_format), but a
+    // leading "no-" is the negation of a boolean.
+    const bool no_prefix = item.name.compare(0, 3, "no-") == 0;
+    for (std::size_t c = no_prefix ? 3 : 0; c < item.name.size(); ++c)
+      if (item.name[c] == '-') item.name[c] = '_';
     if (eq != std::string::npos) {
       item.has_value = true;
       item.value = body.substr(eq + 1);
@@ -739,6 +788,11 @@ void Options::set(const std::string& name, const std::string& value_text,
     throw OptionError(origin + ": option " + name + " = " + quote(trim(value_text)) +
                       " is invalid: " + reason);
   }
+  // A repeatable option given again on the command line adds to its list.
+  const auto it = entries_.find(name);
+  if (spec->repeatable && origin == "command line" && it != entries_.end() &&
+      it->second.origin == "command line" && !std::get<std::string>(it->second.value).empty())
+    v = std::get<std::string>(it->second.value) + "," + std::get<std::string>(v);
   entries_[name] = Entry{v, origin};
 }
 

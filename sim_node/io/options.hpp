@@ -138,6 +138,16 @@ struct SimOptions {
   std::string model;               // Lua model file for the bodies engine
   int threads{};                   // OpenMP threads, 0: the OpenMP default
   double progress{};               // [s] wall time between progress lines, 0: none
+  // Checkpoints (docs/checkpoints.md).
+  double checkpoint_every{};  // [s] simulated time between checkpoints, 0: no checkpoints
+  int checkpoint_keep{};      // checkpoint files kept (the newest and older ones)
+  std::string restore;        // checkpoint file to continue ("" : a new run)
+  // Bodies engine (Lua models) only.
+  std::string output_bodies;  // bodies written to the output: global names or ids, "": all
+  std::string output_forces;  // interaction forces whose tension is written
+  std::string dump;           // vesDumpState-format state file at the end (also after a signal)
+  std::string blowup_dump;    // where the last good state goes after a blow-up
+  std::string key;            // scripted keys "T:K[,T:K...]" (added to the event script)
 };
 
 // One registered option.
@@ -155,6 +165,9 @@ struct OptionSpec {
   std::string group;      // section in the help text
   std::string rule_text;  // the rule in words, for the help text ("> 0"); "" if none
   Rule rule;              // empty: any value of the type (doubles must always be finite)
+  // Repeatable on the command line: each occurrence adds to the list ("a,b"), instead of
+  // replacing the value.
+  bool repeatable = false;
   OptionType type() const;
 };
 

@@ -19,7 +19,32 @@ namespace {
 constexpr const char* kFormatAttribute = "vesvision_state_format";
 constexpr const char* kFormatName = "vesvision-state";
 constexpr const char* kVersionAttribute = "vesvision_state_version";
-constexpr long long kFormatVersion = 1;
+constexpr long long kFormatVersion = 2;  // 2: content checksum
+constexpr const char* kHashAttribute = "vesvision_content_fnv1a64";
+
+// FNV-1a 64 over raw bytes, continuing from h.
+std::uint64_t fnv1a(std::uint64_t h, const void* data, std::size_t n) {
+  const unsigned char* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= p[i];
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+// The part of the content checksum one variable adds: name, type, shape, then its bytes.
+std::uint64_t hash_variable(std::uint64_t h, const std::string& name, int nc_type,
+                            const std::vector<std::size_t>& shape, const void* data,
+                            std::size_t bytes) {
+  h = fnv1a(h, name.data(), name.size() + 1);
+  const std::int64_t type = nc_type;
+  h = fnv1a(h, &type, sizeof type);
+  for (std::size_t n : shape) {
+    const std::uint64_t len = n;
+    h = fnv1a(h, &len, sizeof len);
+  }
+  return fnv1a(h, data, bytes);
+}
 
 using Kind = StateFileError::Kind;
 
@@ -49,6 +74,8 @@ const char* type_text(int nc_type) {
       return "string";
     case NC_CHAR:
       return "text";
+    case NC_UBYTE:
+      return "bytes";
     default:
       return "other";
   }
@@ -159,6 +186,22 @@ void StateFileWriter::put_doubles(const std::string& name, const double* values,
   for (std::size_t n : shape) count *= n;
   const int var = define_array(name, NC_DOUBLE, shape, count);
   if (count > 0) check(nc_put_var_double(ncid_, var, values), "nc_put_var_double(" + name + ")");
+  hash_content(name, NC_DOUBLE, shape.empty() ? std::vector<std::size_t>{count} : shape, values,
+               count * sizeof(double));
+}
+
+void StateFileWriter::hash_content(const std::string& name, int nc_type,
+                                   const std::vector<std::size_t>& shape, const void* data,
+                                   std::size_t bytes) {
+  content_hash_ = hash_variable(content_hash_, name, nc_type, shape, data, bytes);
+}
+
+void StateFileWriter::put_bytes(const std::string& name, const std::vector<std::uint8_t>& values) {
+  check_open("put_bytes");
+  const int var = define_array(name, NC_UBYTE, {}, values.size());
+  if (!values.empty())
+    check(nc_put_var_uchar(ncid_, var, values.data()), "nc_put_var_uchar(" + name + ")");
+  hash_content(name, NC_UBYTE, {values.size()}, values.data(), values.size());
 }
 
 void StateFileWriter::put_int64s(const std::string& name, const std::vector<std::int64_t>& values,
@@ -169,6 +212,9 @@ void StateFileWriter::put_int64s(const std::string& name, const std::vector<std:
     std::vector<long long> buffer(values.begin(), values.end());
     check(nc_put_var_longlong(ncid_, var, buffer.data()), "nc_put_var_longlong(" + name + ")");
   }
+  std::vector<long long> bits(values.begin(), values.end());
+  hash_content(name, NC_INT64, shape.empty() ? std::vector<std::size_t>{values.size()} : shape,
+               bits.data(), bits.size() * sizeof(long long));
 }
 
 void StateFileWriter::put_string(const std::string& name, const std::string& value) {
@@ -192,6 +238,7 @@ void StateFileWriter::put_string(const std::string& name, const std::string& val
   check(nc_enddef(ncid_), "nc_enddef");
   const char* text = value.c_str();
   check(nc_put_var_string(ncid_, var, &text), "nc_put_var_string(" + name + ")");
+  hash_content(name, NC_STRING, {}, value.data(), value.size());
 }
 
 void StateFileWriter::put_attribute(const std::string& name, double value) {
@@ -221,6 +268,9 @@ void StateFileWriter::put_attribute(const std::string& name, const std::string& 
 
 void StateFileWriter::commit() {
   check_open("commit");
+  const long long hash = static_cast<long long>(content_hash_);
+  check(nc_put_att_longlong(ncid_, NC_GLOBAL, kHashAttribute, NC_INT64, 1, &hash),
+        "nc_put_att(checksum)");
   const int status = nc_close(ncid_);
   ncid_ = -1;
   if (status != NC_NOERR) {
@@ -284,6 +334,59 @@ StateFileReader::StateFileReader(std::string path) : path_(std::move(path)) {
                                                    "; this program reads up to version " +
                                                    std::to_string(kFormatVersion));
   }
+  if (version >= 2) {
+    try {
+      verify_content_hash();
+    } catch (...) {
+      nc_close(ncid_);
+      ncid_ = -1;
+      throw;
+    }
+  }
+}
+
+void StateFileReader::verify_content_hash() const {
+  long long stored = 0;
+  if (nc_get_att_longlong(ncid_, NC_GLOBAL, kHashAttribute, &stored) != NC_NOERR)
+    throw StateFileError(Kind::kCorrupt, "state file '" + path_ + "' has no " + kHashAttribute +
+                                             " attribute (an incomplete or edited file)");
+  int nvars = 0;
+  check(nc_inq_nvars(ncid_, &nvars), "nc_inq_nvars");
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (int var = 0; var < nvars; ++var) {  // variable ids follow the order of writing
+    char name_buf[NC_MAX_NAME + 1] = {0};
+    check(nc_inq_varname(ncid_, var, name_buf), "nc_inq_varname");
+    const std::string name = name_buf;
+    nc_type type = NC_NAT;
+    check(nc_inq_vartype(ncid_, var, &type), "nc_inq_vartype(" + name + ")");
+    if (type == NC_STRING) {
+      const std::string text = get_string(name);
+      h = hash_variable(h, name, NC_STRING, {}, text.data(), text.size());
+      continue;
+    }
+    const std::vector<std::size_t> dims = shape(name);
+    const std::size_t count = element_count(var);
+    if (type == NC_DOUBLE) {
+      std::vector<double> v(count);
+      if (count) check(nc_get_var_double(ncid_, var, v.data()), "nc_get_var_double(" + name + ")");
+      h = hash_variable(h, name, NC_DOUBLE, dims, v.data(), count * sizeof(double));
+    } else if (type == NC_INT64) {
+      std::vector<long long> v(count);
+      if (count) check(nc_get_var_longlong(ncid_, var, v.data()), "nc_get_var_longlong(" + name + ")");
+      h = hash_variable(h, name, NC_INT64, dims, v.data(), count * sizeof(long long));
+    } else if (type == NC_UBYTE) {
+      std::vector<unsigned char> v(count);
+      if (count) check(nc_get_var_uchar(ncid_, var, v.data()), "nc_get_var_uchar(" + name + ")");
+      h = hash_variable(h, name, NC_UBYTE, dims, v.data(), count);
+    } else {
+      throw StateFileError(Kind::kCorrupt, "state file '" + path_ + "': variable '" + name +
+                                               "' has a type no vesvision state file uses");
+    }
+  }
+  if (static_cast<long long>(h) != stored)
+    throw StateFileError(Kind::kCorrupt, "state file '" + path_ +
+                                             "': its contents do not match its checksum (the "
+                                             "file is corrupted or was edited); refusing it");
 }
 
 StateFileReader::~StateFileReader() {
@@ -416,6 +519,14 @@ std::string StateFileReader::get_string(const std::string& name) const {
   std::string value = text ? text : "";
   nc_free_string(1, &text);
   return value;
+}
+
+std::vector<std::uint8_t> StateFileReader::get_bytes(const std::string& name) const {
+  const int var = varid(name, NC_UBYTE, "get_bytes");
+  std::vector<std::uint8_t> values(element_count(var));
+  if (!values.empty())
+    check(nc_get_var_uchar(ncid_, var, values.data()), "nc_get_var_uchar(" + name + ")");
+  return values;
 }
 
 namespace {

@@ -8,6 +8,10 @@
 // truncated or corrupt file, a file that is not a vesvision state file, a missing variable, a
 // wrong type or shape, a signature mismatch) is a StateFileError naming the file, the variable
 // and the reason (with netCDF's nc_strerror message where netCDF reported it).
+// Every file also carries a checksum of its contents (FNV-1a 64 over each variable's name,
+// type, shape and bytes, in the order written): a reader refuses a file whose contents do not
+// match it (a bit flip or a file edited by hand), with kCorrupt. Files of format version 1
+// (written before the checksum) are read without the check.
 // Layout: docs/output_files.md. Not thread-safe (netCDF is not): use from one thread.
 #pragma once
 
@@ -57,6 +61,8 @@ class StateFileWriter {
   void put_int64s(const std::string& name, const std::vector<std::int64_t>& values,
                   const std::vector<std::size_t>& shape = {});
   void put_string(const std::string& name, const std::string& value);
+  // Raw bytes (e.g. a flight algorithm's opaque state), stored as unsigned bytes.
+  void put_bytes(const std::string& name, const std::vector<std::uint8_t>& values);
 
   // Scalar global attributes.
   void put_attribute(const std::string& name, double value);
@@ -74,12 +80,15 @@ class StateFileWriter {
  private:
   int define_array(const std::string& name, int nc_type, const std::vector<std::size_t>& shape,
                    std::size_t count);
+  void hash_content(const std::string& name, int nc_type, const std::vector<std::size_t>& shape,
+                    const void* data, std::size_t bytes);
   void check(int status, const std::string& operation) const;
   void check_open(const char* caller) const;
 
   std::string path_;
   std::string part_path_;
   int ncid_ = -1;
+  std::uint64_t content_hash_ = 0xcbf29ce484222325ull;  // FNV-1a 64 offset basis
 };
 
 class StateFileReader {
@@ -103,6 +112,7 @@ class StateFileReader {
   std::vector<std::int64_t> get_int64s(const std::string& name,
                                        const std::vector<std::size_t>& expected_shape) const;
   std::string get_string(const std::string& name) const;
+  std::vector<std::uint8_t> get_bytes(const std::string& name) const;
 
   double get_double_attribute(const std::string& name) const;
   std::int64_t get_int64_attribute(const std::string& name) const;
@@ -116,6 +126,8 @@ class StateFileReader {
 
  private:
   int varid(const std::string& name, int expected_type, const char* caller) const;
+  // Recomputes the content checksum and throws kCorrupt when it differs from the stored one.
+  void verify_content_hash() const;
   std::size_t element_count(int var) const;
   void check(int status, const std::string& operation) const;
 

@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <limits>
@@ -118,9 +119,19 @@ TimeSeriesWriter::TimeSeriesWriter(TimeSeriesOptions options, std::vector<TimeSe
     n += c.count == 0 ? 1 : c.count;
   }
   staged_.assign(n, kNaN);
-  if (options_.format != OutputFormat::kNetcdf) open_csv();
+  if (options_.format != OutputFormat::kNetcdf) {
+    if (options_.resume)
+      resume_csv(*options_.resume);
+    else
+      open_csv();
+  }
   try {
-    if (options_.format != OutputFormat::kCsv) open_netcdf();
+    if (options_.format != OutputFormat::kCsv) {
+      if (options_.resume)
+        resume_netcdf(*options_.resume);
+      else
+        open_netcdf(netcdf_path());
+    }
   } catch (...) {
     if (csv_fd_ >= 0) ::close(csv_fd_);
     csv_fd_ = -1;
@@ -173,9 +184,66 @@ void TimeSeriesWriter::open_csv() {
   }
 }
 
+namespace {
+std::uint64_t fnv1a_update(std::uint64_t h, const char* p, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= static_cast<unsigned char>(p[i]);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+}  // namespace
+
+void TimeSeriesWriter::resume_csv(const TimeSeriesResume& at) {
+  const std::string path = csv_path();
+  csv_fd_ = ::open(path.c_str(), O_RDWR | O_CLOEXEC);
+  if (csv_fd_ < 0)
+    throw std::runtime_error("TimeSeriesWriter: cannot continue '" + path +
+                             "' from the checkpoint: " + std::strerror(errno));
+  // The first csv_bytes must be this run's: hash them as they are read back.
+  std::uint64_t h = 0xcbf29ce484222325ull, left = at.csv_bytes;
+  char buf[1 << 16];
+  while (left > 0) {
+    const ssize_t n = ::read(csv_fd_, buf, std::min<std::uint64_t>(left, sizeof buf));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    h = fnv1a_update(h, buf, static_cast<std::size_t>(n));
+    left -= static_cast<std::uint64_t>(n);
+  }
+  const auto fail = [&](const std::string& why) {
+    ::close(csv_fd_);
+    csv_fd_ = -1;
+    throw std::runtime_error("TimeSeriesWriter: cannot continue '" + path +
+                             "' from the checkpoint: " + why);
+  };
+  if (left > 0)
+    fail("it holds " + std::to_string(at.csv_bytes - left) + " bytes, the checkpoint expects " +
+         std::to_string(at.csv_bytes) + " (a shorter or another file)");
+  if (h != at.csv_fnv1a64) fail("its first bytes are not the checkpointed run's output");
+  if (::ftruncate(csv_fd_, static_cast<off_t>(at.csv_bytes)) != 0 ||
+      ::lseek(csv_fd_, 0, SEEK_END) < 0)
+    fail(std::strerror(errno));
+  csv_bytes_ = at.csv_bytes;
+  csv_hash_ = h;
+  records_ = at.records;
+  last_time_ = at.last_time_s;
+}
+
+TimeSeriesResume TimeSeriesWriter::resume_point() {
+  flush();
+  TimeSeriesResume r;
+  r.records = records_;
+  r.last_time_s = last_time_;
+  r.csv_bytes = csv_bytes_;
+  r.csv_fnv1a64 = csv_hash_;
+  return r;
+}
+
 void TimeSeriesWriter::write_csv_pending() {
   const char* p = csv_pending_.data();
   std::size_t left = csv_pending_.size();
+  csv_hash_ = fnv1a_update(csv_hash_, p, left);
+  csv_bytes_ += left;
   // One write(2) normally takes it all (a regular file); the loop only covers a short write
   // (disk full, or a signal) and EINTR.
   while (left > 0) {
@@ -193,8 +261,64 @@ void TimeSeriesWriter::write_csv_pending() {
   csv_pending_.clear();
 }
 
-void TimeSeriesWriter::open_netcdf() {
+void TimeSeriesWriter::resume_netcdf(const TimeSeriesResume& at) {
+  // A killed run's netCDF file may hold records after the checkpoint (or a half-written one):
+  // a new file gets the header and the first `records` records, then replaces the old one.
   const std::string path = netcdf_path();
+  const std::string part = path + ".resume";
+  int old_id = -1;
+  check_netcdf(nc_open(path.c_str(), NC_NOWRITE, &old_id), "nc_open (continuing the output)",
+               path);
+  try {
+    std::size_t stored = 0;
+    int time_dim = -1, old_time = -1;
+    check_netcdf(nc_inq_dimid(old_id, "time", &time_dim), "nc_inq_dimid(time)", path);
+    check_netcdf(nc_inq_dimlen(old_id, time_dim, &stored), "nc_inq_dimlen(time)", path);
+    if (stored < at.records)
+      throw std::runtime_error("TimeSeriesWriter: cannot continue '" + path + "': it holds " +
+                               std::to_string(stored) + " records, the checkpoint expects " +
+                               std::to_string(at.records));
+    check_netcdf(nc_inq_varid(old_id, "time", &old_time), "nc_inq_varid(time)", path);
+    open_netcdf(part);
+    std::vector<double> buf;
+    for (std::size_t rec = 0; rec < at.records; ++rec) {
+      double t = 0.0;
+      check_netcdf(nc_get_var1_double(old_id, old_time, &rec, &t), "nc_get_var1(time)", path);
+      check_netcdf(nc_put_var1_double(ncid_, time_varid_, &rec, &t), "nc_put_var1(time)", part);
+    }
+    for (std::size_t c = 0; c < columns_.size(); ++c) {
+      int old_var = -1;
+      check_netcdf(nc_inq_varid(old_id, columns_[c].name.c_str(), &old_var),
+                   "nc_inq_varid(" + columns_[c].name + ")", path);
+      const std::size_t width = columns_[c].count ? columns_[c].count : 1;
+      buf.resize(at.records * width);
+      const std::size_t start[2] = {0, 0}, count[2] = {at.records, width};
+      if (at.records == 0) continue;
+      check_netcdf(nc_get_vara_double(old_id, old_var, start, count, buf.data()),
+                   "nc_get_vara_double(" + columns_[c].name + ")", path);
+      check_netcdf(nc_put_vara_double(ncid_, varids_[c], start, count, buf.data()),
+                   "nc_put_vara_double(" + columns_[c].name + ")", part);
+    }
+    check_netcdf(nc_sync(ncid_), "nc_sync", part);
+  } catch (...) {
+    nc_close(old_id);
+    if (ncid_ >= 0) nc_close(ncid_);
+    ncid_ = -1;
+    std::remove(part.c_str());
+    throw;
+  }
+  nc_close(old_id);
+  if (std::rename(part.c_str(), path.c_str()) != 0) {
+    nc_close(ncid_);
+    ncid_ = -1;
+    throw std::runtime_error("TimeSeriesWriter: renaming '" + part + "' to '" + path +
+                             "': " + std::strerror(errno));
+  }
+  records_ = at.records;
+  last_time_ = at.last_time_s;
+}
+
+void TimeSeriesWriter::open_netcdf(const std::string& path) {
   check_netcdf(nc_create(path.c_str(), NC_NETCDF4 | NC_CLOBBER, &ncid_), "nc_create", path);
   try {
     int time_dim = -1;

@@ -23,6 +23,8 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -42,12 +44,26 @@ struct TimeSeriesColumn {
   std::string dimension = "tether";  // name of the vector dimension (all users agree on size)
 };
 
+// Where a run's output stood at a checkpoint: a restored run continues the same files from
+// there (TimeSeriesOptions::resume), so that they end up as an uninterrupted run's.
+struct TimeSeriesResume {
+  std::size_t records = 0;          // records written
+  double last_time_s = 0.0;         // time of the last of them [s]
+  std::uint64_t csv_bytes = 0;      // CSV bytes written, header included
+  std::uint64_t csv_fnv1a64 = 0;    // FNV-1a 64 of those bytes (detects another run's file)
+};
+
 struct TimeSeriesOptions {
   std::string base_path;  // files base_path + ".csv" and/or base_path + ".nc"
   OutputFormat format = OutputFormat::kBoth;
   int flush_every = 1;                                          // records between flushes, >= 1
   std::string title;                                            // netCDF global attribute "title"
   std::vector<std::pair<std::string, std::string>> attributes;  // more global text attributes
+  // Continue existing files instead of creating them: the CSV is cut back to csv_bytes (its
+  // first csv_bytes must hash to csv_fnv1a64), the netCDF file is rewritten with its first
+  // `records` records (so whatever a killed run wrote after the checkpoint is gone). Throws
+  // std::runtime_error naming the file when it is missing, shorter, or not this run's.
+  std::optional<TimeSeriesResume> resume;
 };
 
 class TimeSeriesWriter {
@@ -78,6 +94,8 @@ class TimeSeriesWriter {
   void close();
 
   std::size_t records_written() const { return records_; }
+  // Flushes, then returns where the files stand (for a checkpoint).
+  TimeSeriesResume resume_point();
   // write(2) calls on the CSV file so far, header included (tests: a record takes one call).
   std::size_t csv_write_calls() const { return csv_write_calls_; }
   const std::vector<TimeSeriesColumn>& columns() const { return columns_; }
@@ -86,7 +104,9 @@ class TimeSeriesWriter {
 
  private:
   void open_csv();
-  void open_netcdf();
+  void resume_csv(const TimeSeriesResume& at);
+  void open_netcdf(const std::string& path);
+  void resume_netcdf(const TimeSeriesResume& at);
   // Hands csv_pending_ (whole records) to the kernel in one write(2) and empties it; throws
   // std::runtime_error naming the file on an error.
   void write_csv_pending();
@@ -102,6 +122,8 @@ class TimeSeriesWriter {
   std::string csv_line_;     // reused buffer for one CSV record
   std::string csv_pending_;  // whole records not yet written (at most flush_every - 1 or so)
   std::size_t csv_write_calls_ = 0;
+  std::uint64_t csv_bytes_ = 0;                     // CSV bytes handed to write(2)
+  std::uint64_t csv_hash_ = 0xcbf29ce484222325ull;  // FNV-1a 64 of them
   std::size_t records_ = 0;
   double last_time_ = 0.0;
   bool closed_ = false;

@@ -1,6 +1,6 @@
 // Helpers of the in-process sim_node tests: options from "name=value" pairs, temporary files and
 // a free-pacing run loop with an optional flight algorithm linked in (the same loop as
-// run_string.cpp's free pacing: events, sensors, algorithm, commands, advance).
+// the run layer (pacer.cpp)'s free pacing: events, sensors, algorithm, commands, advance).
 #pragma once
 
 #include <unistd.h>

@@ -57,7 +57,7 @@ ActuatorsData initial_commands() {
   return a;
 }
 
-// Runs the tick loop of run_string.cpp (events, sensors, commands at tick 0, advance) for the
+// Runs the tick loop of the run layer (pacer.cpp) (events, sensors, commands at tick 0, advance) for the
 // ticks 0 .. k-1, then handles the events of tick k. `on_tick(s)` sees each tick's sensors.
 void run_to_tick(StringSimulation& sim, std::uint64_t k,
                  const std::function<void(const SensorsData&)>& on_tick = nullptr) {

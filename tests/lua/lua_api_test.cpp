@@ -210,7 +210,6 @@ TEST_F(LuaApi, KeypressHandlerTakesPrecedenceOverBuiltInKeys) {
   EXPECT_FALSE(r.keypress('a', 2.0));
   EXPECT_EQ(eval_string(r, "keys"), "q1.5a2.0");
   EXPECT_TRUE(r.handle_key('q'));
-  EXPECT_FALSE(r.stop_requested());
   // Without the script using them, keys take their meaning from io/key_bindings: 'd' (scope
   // kSim) toggles the damping-mode request; q/Esc (scope kViewer) only close a viewer, so the
   // simulation neither stops nor changes.
@@ -224,7 +223,6 @@ TEST_F(LuaApi, KeypressHandlerTakesPrecedenceOverBuiltInKeys) {
   EXPECT_FALSE(r.handle_key('q'));
   EXPECT_FALSE(r.handle_key("Esc"));
   EXPECT_FALSE(r.handle_key('\x1b'));
-  EXPECT_FALSE(r.stop_requested());
   EXPECT_EQ(eval_number(r, "#got"), 4.0);
   EXPECT_EQ(eval_string(r, "got[3] == '\\27' and got[4] == '\\27'"), "true");  // one-length
   run("USE_D = true");

@@ -73,7 +73,7 @@ foreach(scenario ${ves_sim_node_scenarios})
 endforeach()
 
 # Bodies-engine Lua models under sim_node's pacing with Scene and keys for viewers
-# (lua_session_system.sh, sim_node/app/lua_session.hpp); domain ids 205..208.
+# (lua_session_system.sh, sim_node/app/bodies_simulation.hpp, pacer.hpp); domain ids 205..208.
 add_executable(lua_scene_probe lua_scene_probe.cpp)
 target_link_libraries(lua_scene_probe PRIVATE ves_dds)
 ves_target_warnings(lua_scene_probe)
