@@ -160,12 +160,13 @@ void BodiesSimulation::note_event(const std::string& kind, const std::string& te
   events_.record(time(), kind, text, source);
 }
 
-void BodiesSimulation::handle_key(const std::string& key, const std::string& source) {
-  if (key.empty()) return;
+bool BodiesSimulation::handle_key(const std::string& key, const std::string& source) {
+  if (key.empty()) return false;
   // Unlike the string engine, a key is handled before the record of this tick is written (as
   // the seed's v3 did): vesKeypressHandler may change the model at this instant.
   const bool handled = runner_->handle_key(key);
   events_.record(time(), handled ? "key_handled" : "key_unhandled", key, source);
+  return handled;
 }
 
 bool BodiesSimulation::handle_due_events(double t_s) {

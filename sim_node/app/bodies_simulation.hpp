@@ -36,7 +36,7 @@ class BodiesSimulation final : public SimEngine {
   double tick_s() const override;
   double end_time_s() const override;
   bool handle_due_events(double t_s) override;
-  void handle_key(const std::string& key, const std::string& source) override;
+  bool handle_key(const std::string& key, const std::string& source) override;
   std::vector<EventData> take_events() override { return events_.take(); }
   void note_event(const std::string& kind, const std::string& text,
                   const std::string& source) override;

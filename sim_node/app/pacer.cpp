@@ -102,6 +102,8 @@ class Pacer {
   bool exchange_over_dds(std::uint64_t k, double t_k,
                          std::chrono::steady_clock::time_point publish_start);
   void print_run_summary(double wall_s) const;
+  void take_viewer_keys();
+  void publish_events();  // printed and, with DDS, published
 
   SimEngine& sim_;
   const io::Options& opts_;
@@ -117,6 +119,7 @@ class Pacer {
   int exit_code_ = kExitOk;
   bool flight_was_lost_ = false;
   std::uint64_t ticks_ = 0, ticks_without_answer_ = 0, overruns_ = 0;
+  std::uint64_t viewer_keys_ = 0, viewer_keys_handled_ = 0;
   std::vector<double> lateness_s_;  // realtime: how late each tick started [s]
   // Lock-step, ticks k >= 1: publish Sensors{k} -> Actuators{k} taken (round trip), and the
   // part of it the sim spent blocked, after its overlapped work (the real cost of the exchange).
@@ -373,10 +376,7 @@ int Pacer::run() {
     if (signalled) stop_after_checkpoint = true;  // one more tick brings the flight state
     if (checkpointing() && t_k >= next_checkpoint_s_ - eps && ticks_ > 0) write_checkpoint(k, t_k);
     if (!sim_.handle_due_events(t_k)) break;  // a `stop` event
-    if (bridge_) {
-      for (const UserRequestData& r : bridge_->take_user_requests())
-        sim_.handle_key(r.key, r.source.empty() ? "viewer" : r.source);
-    }
+    take_viewer_keys();
 
     // Real time: start tick k at its scheduled wall time (absolute schedule, no drift).
     if (o_.pacing == "realtime") {
@@ -386,9 +386,7 @@ int Pacer::run() {
         if (left_s <= 0) break;
         // Sleep in slices so viewers' keys are answered during long ticks.
         std::this_thread::sleep_for(std::chrono::duration<double>(std::min(left_s, 0.02)));
-        if (bridge_ && !sim_.has_flight_interface())
-          for (const UserRequestData& r : bridge_->take_user_requests())
-            sim_.handle_key(r.key, r.source.empty() ? "viewer" : r.source);
+        if (!sim_.has_flight_interface()) take_viewer_keys();
       }
       const double late = wall_seconds(wall0_) - due_wall;
       lateness_s_.push_back(late);
@@ -420,10 +418,7 @@ int Pacer::run() {
     } else if (exchange && !exchange_over_dds(k, t_k, publish_start)) {
       break;
     }
-    for (const EventData& e : sim_.take_events()) {
-      std::cout << "event t=" << e.time_s << " s " << e.kind << ": " << e.text << "\n";
-      if (bridge_) bridge_->publish_event(e);
-    }
+    publish_events();
 
     if (t_next > sim_.time()) sim_.advance_to(t_next);
     ++ticks_;
@@ -457,11 +452,32 @@ int Pacer::run() {
   return exit_code_;
 }
 
+void Pacer::take_viewer_keys() {
+  if (!bridge_) return;
+  for (const UserRequestData& r : bridge_->take_user_requests()) {
+    if (r.key.empty()) continue;
+    ++viewer_keys_;
+    if (sim_.handle_key(r.key, r.source.empty() ? "viewer" : r.source)) ++viewer_keys_handled_;
+    publish_events();  // the answer a viewer waits for, at once
+  }
+}
+
+void Pacer::publish_events() {
+  for (const EventData& e : sim_.take_events()) {
+    std::cout << "event t=" << e.time_s << " s " << e.kind << ": " << e.text << "\n";
+    if (bridge_) bridge_->publish_event(e);
+  }
+}
+
 void Pacer::print_run_summary(double wall) const {
   const double simulated_s = sim_.time() - t_start_s_;
   std::printf("  run            %llu ticks of %g s in %.2f s wall (%.0fx real time)\n",
               static_cast<unsigned long long>(ticks_), sim_.tick_s(), wall,
               simulated_s / std::max(wall, 1e-9));
+  if (viewer_keys_ > 0)
+    std::printf("  keys from viewers %llu (handled %llu)\n",
+                static_cast<unsigned long long>(viewer_keys_),
+                static_cast<unsigned long long>(viewer_keys_handled_));
   if (ticks_without_answer_ > 0)
     std::printf("  ticks without flight commands: %llu\n",
                 static_cast<unsigned long long>(ticks_without_answer_));

@@ -35,8 +35,9 @@ class SimEngine {
   // `stop` event was reached.
   virtual bool handle_due_events(double t_s) = 0;
   // A key from a viewer (or scripted): the model's handler first where there is one, then the
-  // key table's default. Answers with a key_handled / key_unhandled event.
-  virtual void handle_key(const std::string& key, const std::string& source) = 0;
+  // key table's default. Answers with a key_handled / key_unhandled event; returns whether
+  // anything used the key.
+  virtual bool handle_key(const std::string& key, const std::string& source) = 0;
   // Events since the last call (for the Events topic and the log).
   virtual std::vector<EventData> take_events() = 0;
   // An event of the run layer (flight node lost, interrupted, restored, ...).

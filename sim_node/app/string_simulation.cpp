@@ -421,19 +421,20 @@ std::vector<EventData> StringSimulation::take_events() {
   return events_.take();
 }
 
-void StringSimulation::handle_key(const std::string& key, const std::string& source) {
+bool StringSimulation::handle_key(const std::string& key, const std::string& source) {
   write_pending_record();
   const io::UserRequestState before = requests_;
   const io::KeyBinding* b = io::apply_key(key, requests_);
   // The answer viewers wait for: kind key_handled / key_unhandled, text exactly the key.
   if (b == nullptr) {
     record_event("key_unhandled", key, source);
-    return;
+    return false;
   }
   record_event("key_handled", key, source);
   record_event("request", std::string(b->description), source);
   if (requests_.tether0_cut && !before.tether0_cut && rig_->cut_tether(0) == 0)
     record_event("tether_cut", "tether 0 cut at its root", source);
+  return true;
 }
 
 void StringSimulation::apply_command_event(const io::Event& e) {

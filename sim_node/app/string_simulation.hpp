@@ -65,7 +65,7 @@ class StringSimulation final : public SimEngine {
   // false when a `stop` event was reached.
   bool handle_due_events(double t_s) override;
   // A key from a viewer or an event script (its default meaning; Lua models are elsewhere).
-  void handle_key(const std::string& key, const std::string& source) override;
+  bool handle_key(const std::string& key, const std::string& source) override;
   const io::UserRequestState& requests() const { return requests_; }
   // Events that happened since the last call (for the Events topic and the log).
   std::vector<EventData> take_events() override;

@@ -610,6 +610,13 @@ std::vector<CommandLineItem> tokenize(int argc, const char* const* argv, bool* h
       }
     }
     if (!spec) throw OptionError(unknown_option_message(item.name, "command line"));
+    // `--flag true` / `--flag false`: a boolean word after a flag is its value.
+    bool word = false;
+    if (!item.has_value && spec->type() == OptionType::kBool && i + 1 < argc && argv[i + 1] &&
+        parse_bool_text(argv[i + 1], word) && std::string(argv[i + 1]).rfind("-", 0) != 0) {
+      item.has_value = true;
+      item.value = argv[++i];
+    }
     if (!item.has_value && spec->type() != OptionType::kBool) {
       if (i + 1 >= argc) {
         throw OptionError("command line: option --" + item.name + " needs a value (" +

@@ -1,4 +1,4 @@
-// The model runner as a separate process (ves_lua_run, the same code as sim_node --model):
+// Lua models run by sim_node as a separate process (the run layer of both engines):
 // dump in one process and restore in another gives bitwise the same state; bad dump files give
 // clear errors; SIGTERM ends cleanly (script files flushed); script errors and blow-ups give a
 // message and a non-zero status; the built-in output writes the chosen bodies.
@@ -94,9 +94,9 @@ TEST_F(LuaRunner, DumpThenRestoreInANewProcessIsBitwiseIdentical) {
   write("model.lua", std::string("DUMP = 'mid.nc'\n") + kModel);
   write("model2.lua", std::string("DUMP = nil\n") + kModel);
   std::string out;
-  ASSERT_EQ(run("--model model.lua --tmax 40 --dump end1.nc --quiet", &out), 0) << out;
+  ASSERT_EQ(run("--model model.lua --tmax 40 --dump end1.nc --progress 0", &out), 0) << out;
   ASSERT_TRUE(fs::exists(path("mid.nc")));
-  ASSERT_EQ(run("--model model2.lua --restore mid.nc --tmax 40 --dump end2.nc --quiet", &out), 0)
+  ASSERT_EQ(run("--model model2.lua --restore mid.nc --tmax 40 --dump end2.nc --progress 0", &out), 0)
       << out;
   const std::vector<double> a = all_doubles(path("end1.nc"));
   const std::vector<double> b = all_doubles(path("end2.nc"));
@@ -111,7 +111,7 @@ TEST_F(LuaRunner, DumpThenRestoreInANewProcessIsBitwiseIdentical) {
 
 TEST_F(LuaRunner, RestoreInTheSameProcessThroughLua) {
   write("model.lua", std::string("DUMP = 'mid.nc'\n") + kModel);
-  ASSERT_EQ(run("--model model.lua --tmax 20.5 --quiet"), 0);
+  ASSERT_EQ(run("--model model.lua --tmax 20.5 --progress 0"), 0);
   std::ostringstream log;
   ModelRunner r(log);
   r.load_string(std::string("DUMP = nil\n") + kModel, "model.lua");
@@ -122,7 +122,7 @@ TEST_F(LuaRunner, RestoreInTheSameProcessThroughLua) {
 
 TEST_F(LuaRunner, BadDumpFilesGiveClearLuaErrors) {
   write("model.lua", std::string("DUMP = 'mid.nc'\n") + kModel);
-  ASSERT_EQ(run("--model model.lua --tmax 21 --quiet"), 0);
+  ASSERT_EQ(run("--model model.lua --tmax 21 --progress 0"), 0);
   std::ostringstream log;
   ModelRunner other(log);
   other.load_string("a = vesCreateBody('pointmass', {mass=1})", "other.lua");
@@ -156,7 +156,7 @@ TEST_F(LuaRunner, SigtermAndSigintEndCleanlyAndFlushTheScriptsFiles) {
     ASSERT_GE(pid, 0);
     if (pid == 0) {
       if (::chdir(dir.c_str()) != 0) ::_exit(99);
-      ::execl(VES_LUA_RUN, VES_LUA_RUN, "forever.lua", "--quiet", static_cast<char*>(nullptr));
+      ::execl(VES_LUA_RUN, VES_LUA_RUN, "forever.lua", "--progress", "0", static_cast<char*>(nullptr));
       ::_exit(98);
     }
     // Wait until the script has written more than one stdio buffer, then stop it.
@@ -190,7 +190,7 @@ TEST_F(LuaRunner, ScriptErrorGivesFileLineTracebackAndNonZeroStatus) {
   EXPECT_EQ(run("syntax.lua", &out), 1);
   EXPECT_NE(out.find("syntax.lua:1:"), std::string::npos) << out;
   EXPECT_EQ(run("syntax.lua --tmax abc", &out), 2);
-  EXPECT_NE(out.find("--tmax"), std::string::npos) << out;
+  EXPECT_NE(out.find("tmax"), std::string::npos) << out;
 }
 
 TEST_F(LuaRunner, BlowUpNamesTimeAndBodyAndDumpsTheLastGoodState) {
@@ -200,7 +200,7 @@ TEST_F(LuaRunner, BlowUpNamesTimeAndBodyAndDumpsTheLastGoodState) {
         "vesSetParams({dt=0.1, planetGM=1})\n"
         "b = vesCreateBody('pointmass', {mass=1, rCM={1,0,0}})\n");
   std::string out;
-  EXPECT_EQ(run("fall.lua --tmax 3 --blowup-dump last.nc", &out), 3) << out;
+  EXPECT_EQ(run("fall.lua --tmax 3 --blowup-dump last.nc", &out), 4) << out;
   EXPECT_NE(out.find("blew up"), std::string::npos) << out;
   EXPECT_NE(out.find("body"), std::string::npos) << out;
   ASSERT_TRUE(fs::exists(path("last.nc"))) << out;
@@ -216,7 +216,7 @@ TEST_F(LuaRunner, BuiltInOutputOfChosenBodiesAtAnInterval) {
         "b = vesCreateBody('box', {mass=1, boxsize={1,1,1}})\n");
   std::string out;
   ASSERT_EQ(
-      run("free.lua --tmax 10 --output track.csv --output-bodies a --output-interval 2", &out), 0)
+      run("free.lua --tmax 10 --output track.csv --output-bodies a --dt_output 2", &out), 0)
       << out;
   const std::string csv = read("track.csv");
   std::istringstream lines(csv);
@@ -274,7 +274,7 @@ TEST_F(LuaRunner, BuiltInNetcdfOutputOfBodiesAndForceTensions) {
         "                                   {springconst=2, r0=1})\n");
   std::string out;
   ASSERT_EQ(run("net.lua --tmax 4 --output track.nc --output-bodies a,heavy.c "
-                "--output-forces spring --output-interval 1",
+                "--output-forces spring --dt_output 1",
                 &out),
             0)
       << out;
@@ -315,13 +315,13 @@ TEST_F(LuaRunner, TmaxOptionOverridesTheScriptAndKeysFollowTheKeyTable) {
         " return false end\n");
   std::string out;
   ASSERT_EQ(run("timed.lua", &out), 0) << out;
-  EXPECT_NE(out.find("finished at t = 2 s after 4 steps"), std::string::npos) << out;
+  EXPECT_NE(out.find("summary at t = 2 s after 4 steps"), std::string::npos) << out;
   ASSERT_EQ(run("timed.lua --tmax 3 --key 1:q --key 1.2:Esc --key 2:d", &out), 0) << out;
-  EXPECT_NE(out.find("finished at t = 3 s after 6 steps"), std::string::npos) << out;
+  EXPECT_NE(out.find("summary at t = 3 s after 6 steps"), std::string::npos) << out;
   EXPECT_NE(out.find("key 'd' at t = 2 s"), std::string::npos) << out;
   EXPECT_EQ(read("keys.txt"), "\"q\" 1\n\"\\27\" 1.5\n\"d\" 2\n");
   EXPECT_EQ(run("timed.lua --key 1:Nokey", &out), 2);
-  EXPECT_NE(out.find("--key"), std::string::npos) << out;
+  EXPECT_NE(out.find("option key"), std::string::npos) << out;
 }
 
 }  // namespace

@@ -80,7 +80,7 @@ case "$scenario" in
     "$sim" --model "$model" --tmax 1 --pacing lockstep "${dds[@]}" >sim.log 2>&1
     rc=$?
     [ "$rc" = 2 ] || fail "exit status $rc for --pacing lockstep, expected 2"
-    grep -q "no flight algorithm" sim.log || fail "the message does not give the reason"
+    grep -q "no flight interface" sim.log || fail "the message does not give the reason"
     cat sim.log
     ;;
   *)

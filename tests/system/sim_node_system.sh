@@ -196,11 +196,11 @@ PY
       kill -0 "$sim_pid" || fail "sim_node stopped although the policy is continue"
       start_flight "$work/flight2.log"
       wait_for_line "$work/sim.log" "flight node answered again" 20 || fail "no resume"
-      # Finish early: a stop request ends the run cleanly (outputs closed, exit 130).
+      # Finish early: a stop request ends the run cleanly (outputs closed, exit 128 + SIGTERM).
       kill -TERM "$sim_pid"
       wait_exit "$sim_pid" 30
       rc=$?
-      [ "$rc" -eq 130 ] || fail "sim_node exit code $rc after SIGTERM, expected 130"
+      [ "$rc" -eq 143 ] || fail "sim_node exit code $rc after SIGTERM, expected 143"
       wait_exit "$flight_pid" 10
       csv_ok "$work/run.csv"
       grep -q "flight_back" "$work/run.events.csv" || fail "flight_back not in the events file"
@@ -354,7 +354,7 @@ EOF
   scene)
     # A viewer joining late gets, in its first Scene sample, the rig and the history; its key
     # requests become key handling (an Event answers). Real time at speed 2000, then a free run
-    # with publish_scene=true; both are stopped with SIGTERM (exit 130, outputs closed).
+    # with publish_scene=true; both are stopped with SIGTERM (exit 143, outputs closed).
     probe=$(dirname "$sim")/../../tests/system/scene_probe
     [ -x "$probe" ] || probe=$5
     for pacing in realtime free; do
@@ -370,7 +370,7 @@ EOF
       kill -TERM "$sim_pid"
       wait_exit "$sim_pid" 20
       rc=$?
-      [ "$rc" -eq 130 ] || fail "$pacing sim_node exit code $rc after SIGTERM, expected 130"
+      [ "$rc" -eq 143 ] || fail "$pacing sim_node exit code $rc after SIGTERM, expected 143"
       csv_ok "$work/$pacing.csv"
       grep -q "scene_probe" "$work/$pacing.events.csv" || fail "the key is not in the events file"
     done
