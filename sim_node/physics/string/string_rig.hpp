@@ -242,12 +242,18 @@ class StringRig {
   void restore_state(const StringRigState& s);
 
  private:
+  // The implementation is split by stage: string_rig_topology.cpp (construction, initial state,
+  // restore_state), string_rig_step.cpp (the time step), string_rig_couplings.cpp (environment
+  // models), string_rig_commands.cpp (Table 2 reads and commands, observables).
+
+  // ---- string_rig_topology.cpp ----
   void build_topology();
   void initial_state();
   void initialise_steady_spin(double omega_rad_per_s);  // [rad/s] about +x
+
+  // ---- string_rig_step.cpp ----
   void sync_slaved_nodes();
   void compute_point_masses(const double* lengths, double* out) const;
-  void recompute_rest_factors(int s);
   void advance_reels(double dt);
   void kick_strings(int s, double h, const double* l_from, const double* l_to);
   void drift_string(int s, double dt);
@@ -258,15 +264,20 @@ class StringRig {
   void points_kick(double h, const double* m_from, const double* m_to);
   void points_forces();
   void finish_step(double dt);
-  int reel_index(StringKind kind, int w) const;
   double spinup_omega_dot(double t) const;
   void set_wind(const WindSample& w);
-  void update_environment(double t_new, double dt);
-  void solve_electrics(double t);
-  void update_thermal(double t_new, bool initial);
-  void update_coulomb(double t);
-  Vec3 centre_of_mass_relative(const double* point_masses, double drift_dt) const;
+
+  // ---- string_rig_couplings.cpp ----
   void setup_environment_models();
+  void recompute_rest_factors(int s);
+  Vec3 centre_of_mass_relative(const double* point_masses, double drift_dt) const;
+  void update_environment(double t_new, double dt);
+  void update_thermal(double t_new, bool initial);
+  void solve_electrics(double t);
+  void update_coulomb(double t);
+
+  // ---- string_rig_commands.cpp ----
+  int reel_index(StringKind kind, int w) const;
 
   StringRigParams params_;
   std::shared_ptr<const WindProvider> wind_;
