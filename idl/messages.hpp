@@ -109,18 +109,21 @@ struct ActuatorsData {
   }
 };
 
-// Hardware limits (defaults: the seed's Table 1).
+// Hardware limits of a run, as the sim announces them (HardwareLimits topic). No defaults here:
+// sim_node sets every field from the run's options (app::hardware_limits, the options of the
+// same names in seed Table 1), and a flight node waits for that sample; a default-constructed
+// value is all zero ("nothing allowed").
 struct HardwareLimitsData {
-  double gun_maxcurrent_A = 0.05;      // [A]
-  double gun_maxvoltage_V = 4e4;       // [V]
-  double gun_perveance_A_V1_5 = 6e-7;  // [A/V^1.5]
-  double gun_maxpower_W = 400;         // [W]
-  double max_resistance_Ohm = 1e9;     // [Ohm]
-  double reel_minspeed_m_s = -0.1;     // [m/s]
-  double reel_maxspeed_m_s = 0.1;      // [m/s]
-  double reel_maxacc_m_s2 = 0.1;       // [m/s^2]
-  std::int32_t nw = 70;                // Nw
-  double dt_flightalgo_s = 5.0;        // [s]
+  double gun_maxcurrent_A = 0;      // [A] gun_maxcurrent
+  double gun_maxvoltage_V = 0;      // [V] gun_maxvoltage
+  double gun_perveance_A_V1_5 = 0;  // [A/V^1.5] gun_perveance
+  double gun_maxpower_W = 0;        // [W] gun_maxpower
+  double max_resistance_Ohm = 0;    // [Ohm] max_resistance
+  double reel_minspeed_m_s = 0;     // [m/s] reel_minspeed
+  double reel_maxspeed_m_s = 0;     // [m/s] reel_maxspeed
+  double reel_maxacc_m_s2 = 0;      // [m/s^2] reel_maxacc
+  std::int32_t nw = 0;              // Nw
+  double dt_flightalgo_s = 0;       // [s] dt_flightalgo
   bool extratethers = false;
   bool auxtethers = false;
   bool operator==(const HardwareLimitsData& o) const {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "io/state_file.hpp"
+#include "physics/common/fnv1a.hpp"
 
 namespace ves::lua {
 
@@ -14,18 +15,9 @@ namespace {
 constexpr const char* kFormat = "vesvision bodies engine state";
 constexpr std::int64_t kFormatVersion = 1;
 
-void hash_bytes(std::uint64_t& h, const void* data, std::size_t n) {
-  const unsigned char* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < n; ++i) {  // FNV-1a
-    h ^= p[i];
-    h *= 1099511628211ull;
-  }
-}
-void hash_double(std::uint64_t& h, double v) {
-  hash_bytes(h, &v, sizeof v);
-}
-void hash_vec(std::uint64_t& h, const Vec3& v) {
-  for (int i = 0; i < 3; ++i) hash_double(h, v[i]);
+// The bytes of a Vec3's three components, x, y, z.
+void add_vec(Fnv1a64& h, const Vec3& v) {
+  for (int i = 0; i < 3; ++i) h.add_value(v[i]);
 }
 
 std::int64_t type_code(BodyType t) {
@@ -79,27 +71,27 @@ void check_offsets(const std::vector<std::int64_t>& off, std::size_t flat, const
 }  // namespace
 
 std::string model_signature(const ModelSnapshot& model) {
-  std::uint64_t h = 14695981039346656037ull;
+  Fnv1a64 h;
   std::size_t counts[3] = {0, 0, 0};
   for (const BodyRecord& b : model.bodies) {
     const std::int64_t code = type_code(b.type);
     ++counts[code];
-    hash_bytes(h, &b.id, sizeof b.id);
-    hash_bytes(h, &code, sizeof code);
-    hash_double(h, b.mass_kg);
-    hash_vec(h, b.boxsize_m);
-    hash_double(h, b.radius_m);
-    hash_double(h, b.height_m);
+    h.add_value(b.id);
+    h.add_value(code);
+    h.add_value(b.mass_kg);
+    add_vec(h, b.boxsize_m);
+    h.add_value(b.radius_m);
+    h.add_value(b.height_m);
   }
   for (const ForceRecord& f : model.forces) {
-    hash_bytes(h, &f.id, sizeof f.id);
-    hash_bytes(h, &f.body_a, sizeof f.body_a);
-    hash_bytes(h, &f.body_b, sizeof f.body_b);
-    hash_vec(h, f.rA_body_m);
-    hash_vec(h, f.rB_body_m);
+    h.add_value(f.id);
+    h.add_value(f.body_a);
+    h.add_value(f.body_b);
+    add_vec(h, f.rA_body_m);
+    add_vec(h, f.rB_body_m);
   }
   char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h.value()));
   return std::to_string(model.bodies.size()) + " bodies (" + std::to_string(counts[0]) +
          " pointmass, " + std::to_string(counts[1]) + " box, " + std::to_string(counts[2]) +
          " cylinder), " + std::to_string(model.forces.size()) + " forces, structure " + hex;

@@ -8,12 +8,13 @@
 #include <cstring>
 #include <iostream>
 #include <new>
-#include <sstream>
 #include <vector>
 
 #include "engine_state_file.hpp"
 #include "environment/solar_wind.hpp"
+#include "io/nearest_name.hpp"
 #include "physics/bodies/model_error.hpp"
+#include "physics/common/number_text.hpp"
 
 namespace ves::lua {
 
@@ -42,43 +43,11 @@ class ArgumentError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
-std::string number_text(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
-
-// --- nearest valid name (Levenshtein distance) -------------------------------------------------
-
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + cost});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
 // "unknown property 'mas' (did you mean 'mass'?); valid names: mass, radius, ..."
 std::string unknown_name_message(const char* fname, const char* what, const std::string& name,
                                  const std::vector<const char*>& valid) {
-  std::string best;
-  std::size_t best_distance = ~std::size_t{0};
-  for (const char* v : valid) {
-    const std::size_t d = edit_distance(name, v);
-    if (d < best_distance) {
-      best_distance = d;
-      best = v;
-    }
-  }
+  const std::string best =
+      io::nearest_name(name, std::vector<std::string>(valid.begin(), valid.end())).name;
   std::string msg = std::string(fname) + ": unknown " + what + " '" + name + "'";
   msg += " (did you mean '" + best + "'?)";
   msg += "; valid names:";
@@ -525,7 +494,8 @@ int get_time(lua_State* L, ModelContext& ctx, const char*) {
 int get_solar_wind(lua_State* L, ModelContext& ctx, const char* fname) {
   const double t = luaL_checknumber(L, 1);
   if (!std::isfinite(t))
-    throw ArgumentError(std::string(fname) + ": t = " + number_text(t) + " is not finite");
+    throw ArgumentError(std::string(fname) + ": t = " + significant_digits_text(t, 17) +
+                        " is not finite");
   if (!ctx.solar_wind) throw ArgumentError(std::string(fname) + ": no solar wind is configured");
   const SolarWindSample s = ctx.solar_wind->sample(ctx.engine.params().solarwind_startepoch + t);
   lua_pushnumber(L, s.density_m3);

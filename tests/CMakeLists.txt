@@ -1,6 +1,7 @@
 include(GoogleTest)
 
 # Unit and validation tests mirror the source tree: tests/physics/bodies tests sim_node/physics/bodies.
+ves_add_tests(physics/common LABEL core LIBS ves_common)
 ves_add_tests(physics/integrators LABEL core LIBS ves_integrators)
 ves_add_tests(physics/bodies LABEL core LIBS ves_bodies)
 ves_add_tests(physics/string LABEL core LIBS ves_string)

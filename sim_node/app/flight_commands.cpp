@@ -2,8 +2,8 @@
 #include "flight_commands.hpp"
 
 #include <cmath>
-#include <cstdio>
 
+#include "physics/common/number_text.hpp"
 #include "vesflight.h"
 
 namespace ves::app {
@@ -46,12 +46,6 @@ bool is_global(CommandKind kind) {
          !known_kind(kind);
 }
 
-std::string number_text(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", x);
-  return buf;
-}
-
 // The rig's code, combined with a clamp the sim made first (sim_code 1 or 2, or 0 for none).
 static RigAnswer combine(int rig_code, int sim_code, std::string note) {
   RigAnswer out;
@@ -68,7 +62,7 @@ static RigAnswer combine(int rig_code, int sim_code, std::string note) {
 static double bounded_duration(double t_s, int& sim_code, std::string& note) {
   if (!(std::isfinite(t_s) && t_s > kMaxReelCommandDuration_s)) return t_s;
   sim_code = kReelClampedHigh;
-  note = "duration t clamped to " + number_text(kMaxReelCommandDuration_s) + " s";
+  note = "duration t clamped to " + significant_digits_text(kMaxReelCommandDuration_s, 9) + " s";
   return kMaxReelCommandDuration_s;
 }
 
@@ -84,7 +78,7 @@ static double bounded_length(const Reel* reel, double dL_m, int& sim_code, std::
   sim_code = out ? kReelClampedHigh : kReelClampedLow;
   const double bounded_m = out ? most_m : least_m;
   note = std::string(out ? "more than the reel holds" : "more than the reel takes in") +
-         ", dL=" + number_text(bounded_m) + " m was used";
+         ", dL=" + significant_digits_text(bounded_m, 9) + " m was used";
   return bounded_m;
 }
 
@@ -103,7 +97,7 @@ static const Reel* length_reel(const StringRig& rig, const CommandRecord& c, int
 static RigAnswer refused_force(const char* what, double bound, const char* unit) {
   RigAnswer out;
   out.code = kReelRejectedBadValue;
-  out.sim_note = std::string(what) + " above " + number_text(bound) + " " + unit +
+  out.sim_note = std::string(what) + " above " + significant_digits_text(bound, 9) + " " + unit +
                  " (a sim sanity bound, no hardware value), nothing was set";
   return out;
 }
@@ -185,7 +179,7 @@ int api_code(int rig_code, const CommandRecord& c, int nw) {
 // "set_reel_speed(w=2, v=5 m/s, t=10 s)": the command as the flight algorithm called it.
 std::string command_text(const CommandRecord& c) {
   const std::string w = "w=" + std::to_string(c.tether) + ", ";
-  const auto n = [](double x) { return number_text(x); };
+  const auto n = [](double x) { return significant_digits_text(x, 9); };
   std::string args;
   switch (c.kind) {
     case CommandKind::kReelSpeed:

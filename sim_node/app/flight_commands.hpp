@@ -42,8 +42,6 @@ std::string code_meaning(const CommandRecord& c, int code, int nw);
 // A command kind of this build / one that addresses no tether (and unknown ones).
 bool known_kind(CommandKind kind);
 bool is_global(CommandKind kind);
-// %.9g
-std::string number_text(double x);
 
 // The last C API code of each (command kind, tether) of one simulation's flight commands, so
 // that a command clamped at every tick is reported once, when its code changes. Slots: kinds

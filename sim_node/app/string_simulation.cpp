@@ -9,6 +9,7 @@
 #include "environment/solar_wind_epoch.hpp"
 #include "environment/string_rig_environment.hpp"
 #include "flight_commands.hpp"
+#include "physics/common/number_text.hpp"
 #include "vesflight.h"
 
 namespace ves::app {
@@ -38,77 +39,8 @@ constexpr std::size_t kThrustHistoryMax = 2048;  // samples kept for the viewer'
 
 }  // namespace
 
-StringRigParams string_rig_params(const io::SimOptions& o) {
-  StringRigParams p;
-  p.Nw = o.Nw;
-  p.Np = o.Np;
-  p.Npaux = o.Npaux;
-  p.L0init = o.L0init;
-  p.CFL = o.CFL;
-  p.rw = o.rw;
-  p.rhow = o.rhow;
-  p.Young = o.Young;
-  p.material_damping = o.material_damping;
-  p.hoytether_angle = o.hoytether_angle;
-  p.thermal_expansion = o.thermal_expansion;
-  p.endmass = o.endmass;
-  p.endmass1_factor = o.endmass1_factor;
-  p.endmassmethod_explicit = o.endmassmethod_explicit;
-  p.scmass = o.scmass;
-  p.sc_radius = o.sc_radius;
-  p.spinperiod = o.spinperiod;
-  p.t_forced_spinup = o.t_forced_spinup;
-  p.auxtethers = o.auxtethers;
-  p.auxmidmass = o.auxmidmass;
-  p.auxtether_lengthcoeff = o.auxtether_lengthcoeff;
-  p.circular_initial_auxtethers = o.circular_initial_auxtethers;
-  p.exclude_auxtether1 = o.exclude_auxtether1;
-  p.rwauxrel = o.rwauxrel;
-  p.rhowauxrel = o.rhowauxrel;
-  p.Youngauxrel = o.Youngauxrel;
-  p.extratethers = o.extratethers;
-  p.extratether_rel_length = o.extratether_rel_length;
-  p.extraendmass = o.extraendmass;
-  p.exclude_extratether1 = o.exclude_extratether1;
-  p.rwextrarel = o.rwextrarel;
-  p.rhowextrarel = o.rhowextrarel;
-  p.Youngextrarel = o.Youngextrarel;
-  p.reel_minspeed = o.reel_minspeed;
-  p.reel_maxspeed = o.reel_maxspeed;
-  p.reel_maxacc = o.reel_maxacc;
-  p.reel_capacity = o.reel_capacity;
-  p.reel_stored_init = o.reel_stored_init;
-  p.nSW = o.nSW;
-  p.vSW = o.vSW;
-  p.r_AU = o.r_AU;
-  p.SWangle = o.SWangle;
-  p.tether_voltage = o.tether_voltage;
-  p.reel_min_leader = o.reel_min_leader;
-  // Electrodynamics and the electron gun (issue 4).
-  p.electric_model = o.electric_model;
-  p.electric_dt = o.electric_dt;
-  p.resistivity = o.resistivity;
-  p.max_resistance = o.max_resistance;
-  p.gun_maxcurrent = o.gun_maxcurrent;
-  p.gun_maxvoltage = o.gun_maxvoltage;
-  p.gun_perveance = o.gun_perveance;
-  p.gun_maxpower = o.gun_maxpower;
-  p.gun_rel_energywidth = o.gun_rel_energywidth;
-  p.gun_min_energywidth = o.gun_min_energywidth;
-  // Thermal model and Coulomb repulsion.
-  p.thermal_model = o.thermal_model;
-  p.thermal_dt = o.thermal_dt;
-  p.thermal_alpha = o.thermal_alpha;
-  p.thermal_epsilon = o.thermal_epsilon;
-  p.wire_heat_capacity = o.wire_heat_capacity;
-  p.coulomb_repulsion = o.coulomb_repulsion;
-  p.rwstar = o.rwstar;
-  p.coulomb_dt = o.coulomb_dt;
-  return p;
-}
-
 HardwareLimitsData hardware_limits(const io::SimOptions& o) {
-  HardwareLimitsData l;
+  HardwareLimitsData l;  // every field set here, from the run's options
   l.gun_maxcurrent_A = o.gun_maxcurrent;
   l.gun_maxvoltage_V = o.gun_maxvoltage;
   l.gun_perveance_A_V1_5 = o.gun_perveance;
@@ -145,7 +77,7 @@ StringSimulation::StringSimulation(const io::SimOptions& options, bool write_out
 
   // Deep space unless gravitygradient puts the rig on a circular orbit (gradient and shadow).
   rig_ = std::make_unique<StringRig>(
-      string_rig_params(options), std::make_shared<SolarWindProvider>(wind_),
+      options, std::make_shared<SolarWindProvider>(wind_),
       make_planet_environment(options.gravitygradient, options.gravitygradient_alt));
 
   // A missing default event file is fine; a named one must exist (io/event_script).
@@ -307,11 +239,11 @@ int StringSimulation::apply(const ActuatorsData& a) {
     const int code = rig_code == kReelRejectedBadValue ? VES_EINVAL : rig_code;
     clamped += code != VES_OK;
     if (flight_codes_.changed_to(flight_codes_.slot(FlightCodeMemory::kGunSlot, -1, true), code)) {
-      const std::string what = "set_gun_CV(I=" + number_text(a.gun_current_A) +
-                               " A, V=" + number_text(a.gun_voltage_V) + " V)";
+      const std::string what = "set_gun_CV(I=" + significant_digits_text(a.gun_current_A, 9) +
+                               " A, V=" + significant_digits_text(a.gun_voltage_V, 9) + " V)";
       report(code, what,
-             code > 0 ? "clamped to the gun limits: I=" + number_text(current_A) +
-                            " A, V=" + number_text(voltage_V) + " V were set"
+             code > 0 ? "clamped to the gun limits: I=" + significant_digits_text(current_A, 9) +
+                            " A, V=" + significant_digits_text(voltage_V, 9) + " V were set"
                       : "rejected: NaN or infinite value, nothing was set");
     }
   }
@@ -346,9 +278,7 @@ void StringSimulation::record_event(const std::string& kind, const std::string& 
   e.text = source.empty() || key_answer ? text : text + " [" + source + "]";
   pending_events_.push_back(e);
   if (events_file_) {
-    char time_text[32];
-    std::snprintf(time_text, sizeof time_text, "%.17g", e.time_s);
-    const std::string line = std::string(time_text) + "," + csv_field(kind) + "," +
+    const std::string line = significant_digits_text(e.time_s, 17) + "," + csv_field(kind) + "," +
                              csv_field(text) + "," + csv_field(source) + "\n";
     std::fputs(line.c_str(), events_file_.get());
     std::fflush(events_file_.get());  // a killed run keeps every event so far

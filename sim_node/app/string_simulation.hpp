@@ -25,9 +25,8 @@
 
 namespace ves::app {
 
-// The string engine's parameters from the run options (names are the same).
-StringRigParams string_rig_params(const io::SimOptions& o);
-// The hardware limits a flight node is told (and the sim clamps to).
+// The hardware limits a flight node is told (and the sim clamps to), from the run's options
+// (the engine takes the same values: io::SimOptions is a StringRigParams).
 HardwareLimitsData hardware_limits(const io::SimOptions& o);
 
 class StringSimulation {

@@ -10,6 +10,10 @@
 #include <sstream>
 #include <system_error>
 
+#include "io/nearest_name.hpp"
+#include "physics/common/fnv1a.hpp"
+#include "physics/common/number_text.hpp"
+
 namespace ves::io {
 
 namespace {
@@ -77,35 +81,6 @@ const EventSpec& spec_of(EventKind kind) {
 
 constexpr const char* kRequestWord = "request";
 
-// Levenshtein distance, for "did you mean" suggestions.
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
-std::string nearest(const std::string& word, const std::vector<std::string>& candidates) {
-  std::string best;
-  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
-  for (const std::string& c : candidates) {
-    const std::size_t d = edit_distance(word, c);
-    if (d < best_distance) {
-      best_distance = d;
-      best = c;
-    }
-  }
-  return best;
-}
-
 // The words that may follow the time ("request" stands for all the requests), and the words
 // that may follow "request".
 std::vector<std::string> top_level_names() {
@@ -145,13 +120,6 @@ std::string join(const std::vector<std::string>& words) {
 }
 
 // ---- number formatting and parsing ---------------------------------------------------------
-
-// Shortest text that reads back to the same double.
-std::string format_number(double x) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), x);
-  return std::string(buffer, result.ptr);
-}
 
 // A whole token as a double (locale-independent; one optional leading '+' or '-'). Returns
 // false when the token is not a number; "nan" and "inf" are numbers here (callers check
@@ -393,8 +361,8 @@ struct LineParser {
         }
       }
       fail("unknown request '" + tokens[2].text + "'; did you mean '" +
-           nearest(tokens[2].text, request_names()) + "'? (requests: " + join(request_names()) +
-           ")");
+           nearest_name(tokens[2].text, request_names()).name +
+           "'? (requests: " + join(request_names()) + ")");
     }
     for (const EventSpec& s : kSpecs) {
       if (word == s.name) {
@@ -407,24 +375,9 @@ struct LineParser {
       if (*s.api_name != '\0' && word == s.api_name)
         fail("unknown event '" + word + "'; the event for " + word + "() is '" + s.name + "'");
     }
-    fail("unknown event '" + word + "'; did you mean '" + nearest(word, top_level_names()) +
-         "'? (events: " + join(top_level_names()) + ")");
-  }
-};
-
-// ---- FNV-1a 64 for fingerprint() ------------------------------------------------------------
-struct Fnv1a {
-  std::uint64_t h = 14695981039346656037ull;
-  void bytes(const void* data, std::size_t n) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < n; ++i) {
-      h ^= p[i];
-      h *= 1099511628211ull;
-    }
-  }
-  template <typename T>
-  void value(const T& x) {
-    bytes(&x, sizeof(x));
+    fail("unknown event '" + word + "'; did you mean '" +
+         nearest_name(word, top_level_names()).name + "'? (events: " + join(top_level_names()) +
+         ")");
   }
 };
 
@@ -485,7 +438,7 @@ std::string Event::command_text() const {
     case ArgShape::kTetherAndNumbers:
     case ArgShape::kNumbers:
       if (s.shape == ArgShape::kTetherAndNumbers) out += " " + std::to_string(tether);
-      for (std::size_t k = 0; k < value_count(); ++k) out += " " + format_number(value[k]);
+      for (std::size_t k = 0; k < value_count(); ++k) out += " " + exact_number_text(value[k]);
       break;
   }
   return out;
@@ -496,7 +449,7 @@ std::string Event::where() const {
 }
 
 std::string Event::describe() const {
-  return "t=" + format_number(time_s) + " s " + command_text() + " (" + where() + ")";
+  return "t=" + exact_number_text(time_s) + " s " + command_text() + " (" + where() + ")";
 }
 
 // ---- EventScript ----------------------------------------------------------------------------
@@ -529,17 +482,17 @@ void EventScript::set_delivered_count(std::size_t n) {
 }
 
 std::uint64_t EventScript::fingerprint() const {
-  Fnv1a f;
-  f.value(events_.size());
+  Fnv1a64 f;
+  f.add_value(events_.size());
   for (const Event& e : events_) {
-    f.value(e.time_s);
-    f.value(static_cast<int>(e.kind));
-    f.value(e.tether);
-    for (double v : e.value) f.value(v);
-    f.value(e.text.size());
-    f.bytes(e.text.data(), e.text.size());
+    f.add_value(e.time_s);
+    f.add_value(static_cast<int>(e.kind));
+    f.add_value(e.tether);
+    for (double v : e.value) f.add_value(v);
+    f.add_value(e.text.size());
+    f.add_text(e.text);
   }
-  return f.h;
+  return f.value();
 }
 
 void EventScript::check_tether_indices(int tether_count) const {
@@ -598,8 +551,8 @@ EventScript parse_event_script_string(const std::string& text, const std::string
       event.time_s = relative ? previous_time_s + value_s : value_s;
       if (!options.allow_unordered_times && event.time_s < previous_time_s)
         throw std::invalid_argument(
-            "time " + format_number(event.time_s) + " s is before the previous event's time " +
-            format_number(previous_time_s) + " s (line " + std::to_string(previous_line) +
+            "time " + exact_number_text(event.time_s) + " s is before the previous event's time " +
+            exact_number_text(previous_time_s) + " s (line " + std::to_string(previous_line) +
             "); times must not decrease in this script");
       std::size_t first_argument = 0;
       const EventSpec& spec = LineParser::find_spec(tokens, first_argument);

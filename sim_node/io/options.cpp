@@ -8,10 +8,12 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
-#include <set>
 #include <sstream>
 #include <system_error>
 #include <type_traits>
+
+#include "io/nearest_name.hpp"
+#include "physics/common/number_text.hpp"
 
 namespace ves::io {
 
@@ -21,12 +23,6 @@ using Value = Options::Value;
 using Rule = OptionSpec::Rule;
 
 // ---- Rules --------------------------------------------------------------------------------
-
-std::string format_double(double v) {
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);  // shortest exact round trip
-  return std::string(buf, res.ptr);
-}
 
 Rule positive() {
   return [](const Value& v) {
@@ -45,8 +41,8 @@ Rule in_range(double lo, double hi, bool open_lo, bool open_hi) {
     const bool ok_lo = open_lo ? x > lo : x >= lo;
     const bool ok_hi = open_hi ? x < hi : x <= hi;
     if (ok_lo && ok_hi) return std::string();
-    return "it must be in " + std::string(open_lo ? "(" : "[") + format_double(lo) + ", " +
-           format_double(hi) + (open_hi ? ")" : "]");
+    return "it must be in " + std::string(open_lo ? "(" : "[") + exact_number_text(lo) + ", " +
+           exact_number_text(hi) + (open_hi ? ")" : "]");
   };
 }
 Rule int_in_range(std::int64_t lo, std::int64_t hi) {
@@ -74,12 +70,18 @@ Rule non_empty() {
 
 // ---- Registry construction ----------------------------------------------------------------
 
-OptionSpec make(std::string name, OptionSpec::Field field, std::string def, std::string unit,
+// One registry entry. `field` is &SimOptions::name; an option whose field SimOptions inherits
+// from StringRigParams is a string-engine parameter (the engine reads it as it is).
+template <typename Class, typename T>
+OptionSpec make(std::string name, T Class::*field, std::string def, std::string unit,
                 std::string meaning, std::string group, std::string rule_text = "",
                 Rule rule = {}) {
+  static_assert(std::is_same_v<Class, SimOptions> || std::is_same_v<Class, StringRigParams>,
+                "an option is a field of SimOptions or of its base StringRigParams");
   OptionSpec s;
   s.name = std::move(name);
-  s.field = field;
+  s.field = static_cast<T SimOptions::*>(field);
+  s.string_engine_parameter = std::is_same_v<Class, StringRigParams>;
   s.default_text = std::move(def);
   s.unit = std::move(unit);
   s.meaning = std::move(meaning);
@@ -385,16 +387,19 @@ std::vector<OptionSpec> build_registry() {
                    "DDS participant profile of idl/vesvision_qos.xml: ves_local (shared memory "
                    "+ loopback), ves_shm, ves_udp (flight node on another host)",
                    run, "not empty", non_empty()));
+  r.back().aliases = {"profile"};  // flight_node's and viewer_node's former spelling
   r.push_back(make("qos_file", &S::qos_file, "", "",
                    "DDS QoS XML file with the participant profiles (a copy of "
                    "idl/vesvision_qos.xml, e.g. with the other host in ves_udp's "
                    "initialPeersList); empty: the built-in profiles",
                    run));
+  r.back().aliases = {"qos-file"};
   r.push_back(make("speed", &S::speed, "1.0", "1",
                    "Simulated seconds per wall second with pacing=realtime", run, "> 0",
                    positive()));
   r.push_back(make("domain_id", &S::domain_id, "0", "", "DDS domain id", run, "0..232",
                    int_in_range(0, 232)));
+  r.back().aliases = {"domain"};
   r.push_back(make(
       "seed", &S::seed, "0", "", "Random generator seed (sensor noise, solar wind gap filling)",
       run, ">= 0", [](const Value& v) {
@@ -422,21 +427,6 @@ std::string lower(std::string s) {
 
 std::string quote(const std::string& s) {
   return "'" + s + "'";
-}
-
-// Levenshtein distance (insertions, deletions, substitutions all cost 1).
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
-    }
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
 }
 
 std::string unknown_option_message(const std::string& name, const std::string& origin) {
@@ -506,7 +496,7 @@ bool parse_value(const OptionSpec& spec, const std::string& raw, Value& out, std
 std::string describe_value(const Value& v) {
   if (const bool* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
   if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) return std::to_string(*i);
-  if (const double* d = std::get_if<double>(&v)) return format_double(*d);
+  if (const double* d = std::get_if<double>(&v)) return exact_number_text(*d);
   return std::get<std::string>(v);
 }
 
@@ -542,22 +532,23 @@ std::vector<CommandLineItem> tokenize(int argc, const char* const* argv, bool* h
     }
     const OptionSpec* spec = find_option(item.name);
     if (!spec && item.name.compare(0, 3, "no-") == 0) {
-      const OptionSpec* base = find_option(item.name.substr(3));
+      const std::string base_name = item.name.substr(3);  // as typed (maybe an alias)
+      const OptionSpec* base = find_option(base_name);
       if (base && base->type() == OptionType::kBool) {
         if (item.has_value) {
           throw OptionError("command line: --" + item.name + " takes no value (got " +
                             quote(item.value) + ")");
         }
-        item.name = base->name;
+        item.name = base_name;
         item.negated = true;
         items.push_back(item);
         continue;
       }
       if (base) {
-        throw OptionError("command line: --no-" + base->name +
+        throw OptionError("command line: --no-" + base_name +
                           ": --no- applies only to "
                           "boolean options, and " +
-                          base->name + " is " + option_type_name(base->type()));
+                          base_name + " is " + option_type_name(base->type()));
       }
     }
     if (!spec) throw OptionError(unknown_option_message(item.name, "command line"));
@@ -624,10 +615,21 @@ const std::vector<OptionSpec>& option_registry() {
 }
 
 const OptionSpec* find_option(const std::string& name) {
+  // Every spelling (name and aliases) to its registry index; a spelling used twice is a bug of
+  // the registry, reported at the first lookup.
   static const std::map<std::string, std::size_t> index = [] {
     std::map<std::string, std::size_t> m;
     const auto& reg = option_registry();
-    for (std::size_t i = 0; i < reg.size(); ++i) m.emplace(reg[i].name, i);
+    for (std::size_t i = 0; i < reg.size(); ++i) {
+      std::vector<std::string> spellings = reg[i].aliases;
+      spellings.push_back(reg[i].name);
+      for (const std::string& spelling : spellings) {
+        if (!m.emplace(spelling, i).second) {
+          throw std::logic_error("vesvision option registry: the spelling " + spelling +
+                                 " is used by two options");
+        }
+      }
+    }
     return m;
   }();
   const auto it = index.find(name);
@@ -635,19 +637,24 @@ const OptionSpec* find_option(const std::string& name) {
 }
 
 std::string nearest_option_name(const std::string& misspelled) {
-  const std::string want = lower(misspelled);
-  std::string best;
-  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+  std::vector<std::string> spellings;
+  std::vector<const OptionSpec*> owner;  // the option of each spelling
   for (const auto& spec : option_registry()) {
-    const std::size_t d = edit_distance(want, lower(spec.name));
-    if (d < best_distance) {
-      best_distance = d;
-      best = spec.name;
+    spellings.push_back(spec.name);
+    owner.push_back(&spec);
+    for (const std::string& alias : spec.aliases) {
+      spellings.push_back(alias);
+      owner.push_back(&spec);
     }
   }
+  const NearestName nearest = nearest_name(misspelled, spellings, LetterCase::kIgnored);
+  if (nearest.name.empty()) return std::string();
   // Close enough: at most a third of the typed length, and at least 2 edits allowed.
-  const std::size_t limit = std::max<std::size_t>(2, want.size() / 3);
-  return best_distance <= limit ? best : std::string();
+  const std::size_t limit = std::max<std::size_t>(2, misspelled.size() / 3);
+  if (nearest.distance > limit) return std::string();
+  const std::size_t k = static_cast<std::size_t>(
+      std::find(spellings.begin(), spellings.end(), nearest.name) - spellings.begin());
+  return owner[k]->name;  // the documented spelling, also when an alias was nearest
 }
 
 bool parse_bool_text(const std::string& text, bool& out) {
@@ -696,6 +703,7 @@ std::string options_help_text(const std::string& program_name) {
     os << "  --" << spec.name << "=<" << option_type_name(spec.type()) << ">  default "
        << (spec.default_text.empty() ? std::string("\"\"") : spec.default_text);
     if (!spec.unit.empty()) os << " [" << spec.unit << "]";
+    for (const std::string& alias : spec.aliases) os << "  (also --" << alias << ")";
     os << "\n";
     std::string text = spec.meaning + ".";
     if (!spec.rule_text.empty()) text += " Allowed: " + spec.rule_text + ".";
@@ -736,10 +744,11 @@ void Options::set(const std::string& name, const std::string& value_text,
   std::string reason;
   if (!parse_value(*spec, value_text, v, reason) ||
       (spec->rule && !(reason = spec->rule(v)).empty())) {
+    // Named as the user wrote it (an alias stays an alias).
     throw OptionError(origin + ": option " + name + " = " + quote(trim(value_text)) +
                       " is invalid: " + reason);
   }
-  entries_[name] = Entry{v, origin};
+  entries_[spec->name] = Entry{v, origin};
 }
 
 bool Options::load_file(const std::string& path, bool required) {
@@ -778,8 +787,9 @@ bool Options::load_file(const std::string& path, bool required) {
     std::string rest = trim(content.substr(i));
     if (!rest.empty() && rest[0] == '=') rest = trim(rest.substr(1));
     if (name.empty()) throw OptionError(origin + ": missing option name before '='");
-    if (!find_option(name)) throw OptionError(unknown_option_message(name, origin));
-    if (name == "config") {
+    const OptionSpec* spec = find_option(name);
+    if (!spec) throw OptionError(unknown_option_message(name, origin));
+    if (spec->name == "config") {
       throw OptionError(origin + ": option config cannot be set inside a configuration file");
     }
     if (rest.empty()) throw OptionError(origin + ": option " + name + " has no value");
@@ -829,7 +839,8 @@ void Options::validate_combinations() const {
 }
 
 const Options::Entry& Options::entry(const std::string& name, const char* caller) const {
-  const auto it = entries_.find(name);
+  const OptionSpec* spec = find_option(name);
+  const auto it = spec ? entries_.find(spec->name) : entries_.end();
   if (it == entries_.end()) {
     throw OptionError(std::string("Options::") + caller + ": " +
                       unknown_option_message(name, "program"));
@@ -922,7 +933,7 @@ Options load_options(int argc, const char* const* argv) {
   const auto items = tokenize(argc, argv, &help);
   // The configuration file named on the command line (the last --config wins) is read first.
   for (const auto& item : items) {
-    if (item.name == "config") apply_item(opts, item);
+    if (find_option(item.name)->name == "config") apply_item(opts, item);
   }
   opts.load_file(opts.get<std::string>("config"), !opts.is_default("config"));
   opts.apply_command_line(argc, argv);

@@ -21,6 +21,8 @@
 #include <variant>
 #include <vector>
 
+#include "physics/string/string_params.hpp"
+
 namespace ves::io {
 
 // A bad option name, value or combination; what() is the full user-facing message.
@@ -34,85 +36,27 @@ enum class OptionType { kBool, kInt, kDouble, kString };
 // "bool", "int", "double" or "string".
 const char* option_type_name(OptionType type);
 
-// Every option value, as one plain struct. Member names are the option names exactly (so
-// `grep CFL` finds both); the values are the defaults only after Options::values().
-struct SimOptions {
-  // --- Table 1 of the seed, in the seed's order -------------------------------------------
-  double SWangle{};                    // [deg] added solar wind direction angle (about +z)
-  bool record_frames{};                // record every drawn frame as an image file
-  double max_resistance{};             // [Ohm] maximum potentiometer resistance
-  double gun_maxcurrent{};             // [A] electron gun current limit
-  double gun_maxvoltage{};             // [V] electron gun voltage limit
-  double gun_perveance{};              // [A/V^(3/2)] gun perveance limit, I <= K V^(3/2)
-  double gun_maxpower{};               // [W] electron gun power limit
-  bool circular_initial_auxtethers{};  // auxiliary tethers start as arcs (else straight)
-  bool fog{};                          // fog effect in rendering
-  std::string config;                  // configuration file name
-  std::string eventfile;               // keypress/event script file name
-  double tmax{};                       // [s] end time of the simulation, < 0: no end
-  double spinperiod{};                 // [s] spin period of the rig
-  double L0init{};                     // [m] initial main tether length
-  double t_forced_spinup{};            // [s] duration of the smooth initial spin-up
-  double rw{};                         // [m] wire radius
-  double rwauxrel{};                   // [1] auxiliary / main tether wire radius
-  double rwextrarel{};                 // [1] extra / main tether wire radius
-  double rwstar{};                     // [m] effective electric radius of a tether
-  double extratether_rel_length{};     // [1] extra / main tether length
-  double rhow{};                       // [kg/m^3] tether material density
-  double rhowauxrel{};                 // [1] auxiliary / main tether material density
-  double rhowextrarel{};               // [1] extra / main tether material density
-  double Young{};                      // [Pa] Young's modulus of the tether material
-  double Youngauxrel{};                // [1] auxiliary / main tether Young's modulus
-  double Youngextrarel{};              // [1] extra / main tether Young's modulus
-  double endmass{};                    // [kg] Remote Unit mass at each tether tip
-  double endmass1_factor{};            // [1] factor on the end mass of tether (node) 1
-  double scmass{};                     // [kg] spacecraft body mass
-  double auxmidmass{};                 // [kg] point mass at the middle of each auxiliary tether
-  double extraendmass{};               // [kg] point mass at the tip of each extra tether
-  bool endmassmethod_explicit{};       // end mass as a point (else tip line-density enhancement)
-  double CFL{};                        // [1] Courant-Friedrichs-Lewy number of the time step
-  double dt_flightalgo{};              // [s] interval between flight algorithm calls
-  double material_damping{};           // [1] dimensionless material damping coefficient
-  double hoytether_angle{};            // [deg] Hoytether diagonal/parallel wire angle
-  int Np{};                            // points per main tether
-  int Npaux{};                         // points per auxiliary tether, -1: derived
-  bool auxtethers{};                   // auxiliary tethers between neighbouring tips
-  bool exclude_auxtether1{};           // leave out auxiliary tether 1 (numbers start at 0)
-  bool exclude_extratether1{};         // leave out extra tether 1
-  bool extratethers{};                 // extra tethers outward from the Remote Units
-  bool coulomb_repulsion{};            // approximate Coulomb repulsion between tethers
-  bool gravitygradient{};              // LEO gravity gradient force
-  double gravitygradient_alt{};        // [km] orbital altitude for the gravity gradient
-  double auxtether_lengthcoeff{};      // [1] auxiliary tether length / nominal circle arc
-  int Nw{};                            // number of main tethers
-  bool realsw{};                       // real (OMNIWeb) solar wind, else constant nSW, vSW
-  int yyyymmdd{};                      // solar wind start date
-  int hhmm{};                          // solar wind start hour and minute (UTC)
-  double sc_radius{};                  // [m] spacecraft radius
-  double nSW{};                        // [1/m^3] constant solar wind density (realsw false)
-  double vSW{};                        // [m/s] constant solar wind speed (realsw false)
-  double gun_rel_energywidth{};        // [1] electron beam dE/E
-  double gun_min_energywidth{};        // [eV] electron beam dE at small beam energy
-  double reel_minspeed{};              // [m/s] minimum reel outlet speed (positive outward)
-  double reel_maxspeed{};              // [m/s] maximum reel outlet speed
-  double reel_maxacc{};                // [m/s^2] maximum reel outlet acceleration
-  double r_AU{};                       // [au] distance from the Sun
-  double thermal_alpha{};              // [1] wire optical absorptivity (1 - albedo)
-  double thermal_epsilon{};            // [1] wire infrared emissivity
-  double thermal_expansion{};          // [1/K] wire linear thermal expansion coefficient
+// Every option value, as one plain struct. The string engine's parameters are its base: the
+// fields of StringRigParams are the options of the same names, so a run hands them to the
+// engine as they are (no copy field by field). Member names are the option names exactly (so
+// `grep CFL` finds both). Only Options::values() gives the registry's defaults: the members
+// here are zero, and StringRigParams' in-class defaults are checked against the registry by
+// tests/io/option_defaults_test.cpp.
+struct SimOptions : StringRigParams {
+  // --- Table 1 options that are not string-engine parameters, in the seed's order -----------
+  bool record_frames{};          // record every drawn frame as an image file
+  bool fog{};                    // fog effect in rendering
+  std::string config;            // configuration file name
+  std::string eventfile;         // keypress/event script file name
+  double tmax{};                 // [s] end time of the simulation, < 0: no end
+  double dt_flightalgo{};        // [s] interval between flight algorithm calls
+  bool gravitygradient{};        // LEO gravity gradient force
+  double gravitygradient_alt{};  // [km] orbital altitude for the gravity gradient
+  bool realsw{};                 // real (OMNIWeb) solar wind, else constant nSW, vSW
+  int yyyymmdd{};                // solar wind start date
+  int hhmm{};                    // solar wind start hour and minute (UTC)
 
   // --- Added by vesvision for the later issues (docs/options.md) ----------------------------
-  double tether_voltage{};         // [V] tether voltage until the electron gun model sets it
-  double reel_capacity{};          // [m] tether length a full main reel holds
-  double reel_stored_init{};       // [m] tether length on each main reel at t = 0
-  double resistivity{};            // [Ohm m] electric resistivity of the wire material
-  double wire_heat_capacity{};     // [J/(kg K)] specific heat capacity of the wire material
-  bool electric_model{};           // solve the tether circuits (else fixed tether_voltage)
-  double electric_dt{};            // [s] between circuit solves
-  bool thermal_model{};            // wire temperatures drive the rest length
-  double thermal_dt{};             // [s] between temperature updates
-  double coulomb_dt{};             // [s] between Coulomb force updates
-  double reel_min_leader{};        // [m] shortest outlet a main reel keeps out
   std::string omni_dir;            // folder of the OMNI yearly files ("" -> $VES_OMNI_DIR, ...)
   bool fill_missing_years{};       // continue past the data with synthetic wind
   double dt_output{};              // [s] interval of the time-series output
@@ -147,10 +91,12 @@ struct OptionSpec {
   // Returns "" if the value is acceptable, otherwise the reason it is not.
   using Rule =
       std::function<std::string(const std::variant<bool, std::int64_t, double, std::string>&)>;
-  std::string name;
+  std::string name;                  // the documented spelling (option names are case-sensitive)
+  std::vector<std::string> aliases;  // other accepted spellings, shown in --help next to name
   Field field;
-  std::string default_text;  // the default as the user would type it
-  std::string unit;          // "" when not applicable, "1" when dimensionless
+  bool string_engine_parameter = false;  // field is a StringRigParams member
+  std::string default_text;              // the default as the user would type it
+  std::string unit;                      // "" when not applicable, "1" when dimensionless
   std::string meaning;
   std::string group;      // section in the help text
   std::string rule_text;  // the rule in words, for the help text ("> 0"); "" if none
@@ -161,11 +107,11 @@ struct OptionSpec {
 // Every option, in the order of the help text (Table 1 first, in the seed's order).
 const std::vector<OptionSpec>& option_registry();
 
-// The registered option with this exact name, or nullptr.
+// The registered option with this exact name or alias, or nullptr.
 const OptionSpec* find_option(const std::string& name);
 
-// The registered option nearest to a misspelled name (case-insensitive Levenshtein distance),
-// or "" when nothing is reasonably close.
+// The registered option nearest to a misspelled name or alias (case-insensitive Levenshtein
+// distance), by its documented name, or "" when nothing is reasonably close.
 std::string nearest_option_name(const std::string& misspelled);
 
 // The help text for `sim_node --help`: usage, sources, and every option with its type, default,
@@ -179,8 +125,9 @@ class Options {
 
   Options();  // every option at its default
 
-  // Sets one option from text (typed parse, then its rule). `origin` names the source for
-  // messages ("command line", "run.conf:12"). Throws OptionError.
+  // Sets one option from text (typed parse, then its rule). `name` may be an alias; messages
+  // name the option as it was written. `origin` names the source for messages ("command
+  // line", "run.conf:12"). Throws OptionError.
   void set(const std::string& name, const std::string& value_text, const std::string& origin);
 
   // Reads a configuration file (format in docs/options.md). A missing file is an error when
@@ -195,8 +142,9 @@ class Options {
   // The checks involving several options; throws OptionError.
   void validate_combinations() const;
 
-  // Typed access; T must match the option's type (bool, int or std::int64_t for int options,
-  // double, std::string). Throws OptionError for an unknown name or a type mismatch.
+  // Typed access by name or alias; T must match the option's type (bool, int or std::int64_t
+  // for int options, double, std::string). Throws OptionError for an unknown name or a type
+  // mismatch.
   template <typename T>
   T get(const std::string& name) const;
 
@@ -204,7 +152,8 @@ class Options {
   const std::string& origin(const std::string& name) const;
   bool is_default(const std::string& name) const;
 
-  // The value as text, as the user would write it (doubles exactly, with %.17g).
+  // The value as text, as the user would write it (doubles as the shortest text that reads
+  // back to the same value).
   std::string value_text(const std::string& name) const;
 
   // All values as a plain struct, with the derived values resolved (Npaux -1 stays -1: its

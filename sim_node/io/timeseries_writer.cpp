@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <iostream>
@@ -18,6 +17,7 @@
 #include <stdexcept>
 
 #include "io/netcdf_error.hpp"
+#include "physics/common/number_text.hpp"
 
 namespace ves::io {
 
@@ -47,10 +47,7 @@ void append_number(std::string& out, double v) {
     out += "nan";
     return;
   }
-  char buf[32];
-  // Shortest representation that reads back to the same double (at most 17 digits).
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, res.ptr);
+  out += exact_number_text(v);  // shortest text that reads back to the same double
 }
 
 void put_text_attribute(int ncid, int varid, const char* name, const std::string& value,

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "algorithm_registry.hpp"
+#include "flight_node/flight_test_limits.hpp"
 #include "flight_runner.hpp"
 #include "vesflight.h"
 
@@ -23,9 +24,7 @@ void test_step() {
 }
 
 ves::HardwareLimitsData limits(int nw) {
-  ves::HardwareLimitsData l;
-  l.nw = nw;
-  return l;
+  return ves::test::flight_test_limits(nw);
 }
 
 ves::SensorsData sensors(int nw, std::uint64_t tick = 3) {

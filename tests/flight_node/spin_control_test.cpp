@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "algorithm_registry.hpp"
+#include "flight_node/flight_test_limits.hpp"
 #include "flight_runner.hpp"
 #include "hardware_clamp.hpp"
 
@@ -101,8 +102,7 @@ struct Result {
 Result fly(const char* algorithm, double hours, double disturbance_torque_Nm) {
   ToyRig rig;
   rig.disturbance_torque_Nm = disturbance_torque_Nm;
-  ves::HardwareLimitsData limits;
-  limits.nw = rig.nw;
+  const ves::HardwareLimitsData limits = ves::test::flight_test_limits(rig.nw);
   ves::flight::FlightRunner runner(ves::flight::find_algorithm(algorithm));
   runner.set_limits(limits);
   Result r{rig.omega, 0, rig.relative_amplitude(), 0};

@@ -18,8 +18,12 @@
 
 using ves::io::find_option;
 using ves::io::load_options;
+using ves::io::nearest_option_name;
+using ves::io::option_registry;
 using ves::io::OptionError;
 using ves::io::Options;
+using ves::io::options_help_text;
+using ves::io::OptionSpec;
 using ves::io::OptionType;
 
 namespace {
@@ -337,6 +341,66 @@ TEST_F(OptionsTest, UnknownOptionNamesTheNearest) {
   EXPECT_EQ(ves::io::nearest_option_name("completely_unrelated_words"), "");
   EXPECT_EQ(error_of([] { load({"--zzzzzzzzzzzzzzzz=1"}); }).find("did you mean"),
             std::string::npos);
+}
+
+// Aliases: the DDS options' former flight_node/viewer_node spellings resolve to sim_node's
+// options, from the command line and from a configuration file, and messages keep the
+// spelling given.
+TEST_F(OptionsTest, AliasesResolveToTheirOption) {
+  ASSERT_NE(find_option("domain"), nullptr);
+  EXPECT_EQ(find_option("domain")->name, "domain_id");
+  EXPECT_EQ(find_option("profile")->name, "dds_profile");
+  EXPECT_EQ(find_option("qos-file")->name, "qos_file");
+  EXPECT_EQ(find_option("domain_id"), find_option("domain"));
+  const Options o = load({"--domain", "7", "--profile=ves_udp", "--qos-file", "my.xml"});
+  EXPECT_EQ(o.get<int>("domain_id"), 7);
+  EXPECT_EQ(o.get<int>("domain"), 7);  // typed access by alias too
+  EXPECT_EQ(o.get<std::string>("dds_profile"), "ves_udp");
+  EXPECT_EQ(o.get<std::string>("qos_file"), "my.xml");
+  EXPECT_EQ(o.origin("domain_id"), "command line");
+  EXPECT_EQ(o.values().domain_id, 7);
+  // Either spelling sets the same option: the last one given wins.
+  EXPECT_EQ(load({"--domain_id", "3", "--domain", "4"}).get<int>("domain_id"), 4);
+  EXPECT_EQ(load({"--domain", "4", "--domain_id", "3"}).get<int>("domain_id"), 3);
+  TempFile conf("domain = 9\nprofile = ves_shm\n");
+  const Options f = load({"--config", conf.path});
+  EXPECT_EQ(f.get<int>("domain_id"), 9);
+  EXPECT_EQ(f.get<std::string>("dds_profile"), "ves_shm");
+  EXPECT_EQ(f.origin("domain_id"), conf.path + ":1");
+}
+
+TEST_F(OptionsTest, AliasErrorsNameTheSpellingGiven) {
+  std::string e = error_of([] { load({"--domain", "300"}); });
+  EXPECT_NE(e.find("option domain = '300' is invalid"), std::string::npos) << e;
+  EXPECT_EQ(e.find("domain_id"), std::string::npos) << e;
+  e = error_of([] { load({"--domain_id", "300"}); });
+  EXPECT_NE(e.find("option domain_id = '300' is invalid"), std::string::npos) << e;
+  e = error_of([] { load({"--profile"}); });
+  EXPECT_NE(e.find("option --profile needs a value"), std::string::npos) << e;
+  TempFile conf("profile = \"\"\n");
+  e = error_of([&] { load({"--config", conf.path}); });
+  EXPECT_NE(e.find(conf.path + ":1: option profile = '' is invalid"), std::string::npos) << e;
+  // A misspelled alias suggests the documented name.
+  EXPECT_EQ(nearest_option_name("domian"), "domain_id");
+  EXPECT_EQ(nearest_option_name("qos-fil"), "qos_file");
+}
+
+TEST(OptionHelp, ShowsAliasesNextToTheirOption) {
+  const std::string help = options_help_text("sim_node");
+  for (const char* line : {"--domain_id=<int>  default 0  (also --domain)\n",
+                           "--dds_profile=<string>  default ves_local  (also --profile)\n",
+                           "--qos_file=<string>  default \"\"  (also --qos-file)\n"}) {
+    EXPECT_NE(help.find(line), std::string::npos) << line;
+  }
+  // Every alias is listed, and no spelling belongs to two options.
+  std::set<std::string> spellings;
+  for (const OptionSpec& spec : option_registry()) {
+    EXPECT_TRUE(spellings.insert(spec.name).second) << spec.name;
+    for (const std::string& alias : spec.aliases) {
+      EXPECT_TRUE(spellings.insert(alias).second) << alias;
+      EXPECT_NE(help.find("(also --" + alias + ")"), std::string::npos) << alias;
+    }
+  }
 }
 
 TEST_F(OptionsTest, ConfigErrorsGiveFileAndLine) {

@@ -3,6 +3,7 @@
 add_executable(fake_sim fake_sim.cpp)
 add_dependencies(fake_sim flight_node ves_test_echo_algorithm ves_algo_spin_control)
 target_link_libraries(fake_sim PRIVATE ves_dds ves_flight_api)
+target_include_directories(fake_sim PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 ves_target_warnings(fake_sim)
 
 add_library(ves_test_echo_algorithm MODULE echo_algorithm.c)

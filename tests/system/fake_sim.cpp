@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "algorithm_registry.hpp"
+#include "flight_node/flight_test_limits.hpp"
 #include "flight_runner.hpp"
 #include "hardware_clamp.hpp"
 #include "sim_bridge.hpp"
@@ -64,10 +65,7 @@ int failures = 0;
   } while (0)
 
 ves::HardwareLimitsData make_limits(int nw) {
-  ves::HardwareLimitsData limits;  // Table 1 defaults
-  limits.nw = nw;
-  limits.dt_flightalgo_s = 5.0;
-  return limits;
+  return ves::test::flight_test_limits(nw);
 }
 
 // Synthetic sensors: tips rotating about +x with a 2500 s period, known tensions.

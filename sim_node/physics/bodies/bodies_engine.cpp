@@ -5,28 +5,17 @@
 #include <sstream>
 
 #include "physics/bodies/model_error.hpp"
+#include "physics/common/fnv1a.hpp"
+#include "physics/common/number_text.hpp"
 
 namespace ves {
 
 namespace {
 
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
-
 void require(bool ok, const char* call, const char* name, double value, const char* why) {
-  if (!ok) throw ModelError(std::string(call) + ": " + name + " = " + number(value) + " " + why);
-}
-
-void hash_bytes(std::uint64_t& h, const void* data, std::size_t n) {
-  const unsigned char* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= p[i];
-    h *= 1099511628211ull;
-  }
+  if (!ok)
+    throw ModelError(std::string(call) + ": " + name + " = " + significant_digits_text(value, 17) +
+                     " " + why);
 }
 
 // Applies and validates a partial update over `base` (throws, naming `call`).
@@ -184,12 +173,13 @@ void BodiesEngine::step(double dt_s) {
     integrator_.reset();
     integrator_.set_options(integrator_options());
     integrated_revision_ = ~std::uint64_t{0};
-    throw ModelError("step: the integration from t = " + number(t_start) + " s to " +
-                     number(t_end) + " s failed near t = " + number(t) + " s (DOP853 status " +
+    throw ModelError("step: the integration from t = " + significant_digits_text(t_start, 17) +
+                     " s to " + significant_digits_text(t_end, 17) +
+                     " s failed near t = " + significant_digits_text(t, 17) + " s (DOP853 status " +
                      std::to_string(status) +
                      (integrator_.last_message().empty() ? "" : ": " + integrator_.last_message()) +
                      ")" + (culprit ? ", in " + *culprit : std::string()) +
-                     "; the state at t = " + number(t_start) + " s is kept");
+                     "; the state at t = " + significant_digits_text(t_start, 17) + " s is kept");
   }
   const double total_mass = model_.total_mass_kg();
   if (total_mass > 0.0) delta_v_ += model_.total_external_force_N() * ((t - t_start) / total_mass);
@@ -255,16 +245,16 @@ void BodiesEngine::restore_state(const EngineState& s) {
 }
 
 std::uint64_t BodiesEngine::state_hash() const {
-  std::uint64_t h = 14695981039346656037ull;
-  hash_bytes(h, &time_s_, sizeof time_s_);
+  Fnv1a64 h;
+  h.add_value(time_s_);
   const std::vector<double>& y = model_.state();
-  hash_bytes(h, y.data(), y.size() * sizeof(double));
-  hash_bytes(h, delta_v_.data(), 3 * sizeof(double));
+  h.add_bytes(y.data(), y.size() * sizeof(double));
+  h.add_bytes(delta_v_.data(), 3 * sizeof(double));
   for (const BodyHandle& b : model_.body_handles()) {
     const Vec3 f = model_.body_data(b).external_force_N;
-    hash_bytes(h, f.data(), 3 * sizeof(double));
+    h.add_bytes(f.data(), 3 * sizeof(double));
   }
-  return h;
+  return h.value();
 }
 
 }  // namespace ves

@@ -101,7 +101,8 @@ class BodiesEngine {
   EngineState state() const;
   // Replaces everything (validated first; on error the engine is unchanged).
   void restore_state(const EngineState& state);
-  // FNV-1a hash of the time, state vector, delta-v and external forces (bit patterns).
+  // FNV-1a 64 (physics/common/fnv1a.hpp) of the time, state vector, delta-v and external
+  // forces (bit patterns).
   std::uint64_t state_hash() const;
 
  private:

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "physics/bodies/model_error.hpp"
 #include "physics/bodies/rigid_body.hpp"
+#include "physics/common/number_text.hpp"
 
 namespace ves {
 
@@ -16,17 +16,11 @@ namespace {
 constexpr std::size_t kParallelThreshold = 256;
 
 std::string format_value(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
+  return significant_digits_text(v, 17);
 }
 
 std::string format_value(const Vec3& v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << "{" << v.x() << ", " << v.y() << ", " << v.z() << "}";
-  return s.str();
+  return "{" + format_value(v.x()) + ", " + format_value(v.y()) + ", " + format_value(v.z()) + "}";
 }
 
 template <typename T>

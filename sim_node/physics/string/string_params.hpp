@@ -1,7 +1,9 @@
 // Parameters of the string engine (VESVISION-v2 tether rig). Field names are exactly the
-// option names of the seed's Table 1 so that the options parser (io/options) can fill them;
-// the defaults are Table 1's. Fields marked "extra" are documented additions of this engine
-// (docs/string_engine.md).
+// option names of the seed's Table 1: io::SimOptions derives from this struct, and the option
+// registry (io/options.cpp) is the source of each option's default, unit, rule and help. The
+// in-class defaults below repeat the registry's, because the physics core and its tests run
+// without io/; tests/io/option_defaults_test.cpp fails when one differs. Fields marked "extra"
+// are documented additions of this engine (docs/string_engine.md); only some are options.
 #pragma once
 
 #include "physics/common/vec3.hpp"

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <vector>
 
+#include "physics/common/fnv1a.hpp"
 #include "physics/string/string_rig.hpp"
 
 namespace ves::test {
@@ -27,18 +28,18 @@ inline StringRigParams small_rig_params() {
   return p;
 }
 
-// FNV-1a hash over the bytes of a vector of doubles.
+// FNV-1a hash over the bytes of a vector of doubles, continuing from `h`.
 inline std::uint64_t hash_doubles(const std::vector<double>& v,
-                                  std::uint64_t h = 1469598103934665603ull) {
-  const unsigned char* b = reinterpret_cast<const unsigned char*>(v.data());
-  for (size_t i = 0; i < v.size() * sizeof(double); ++i) h = (h ^ b[i]) * 1099511628211ull;
-  return h;
+                                  std::uint64_t h = Fnv1a64::kOffsetBasis) {
+  Fnv1a64 hash(h);
+  hash.add_bytes(v.data(), v.size() * sizeof(double));
+  return hash.value();
 }
 
 // A hash of every evolving number of the rig.
 inline std::uint64_t state_hash(const StringRig& rig) {
   const StringRigState& s = rig.state();
-  std::uint64_t h = 1469598103934665603ull;
+  std::uint64_t h = Fnv1a64::kOffsetBasis;
   for (const auto* v : {&s.x, &s.y, &s.z, &s.vx, &s.vy, &s.vz, &s.fx, &s.fy, &s.fz, &s.mass_kg,
                         &s.tension_N, &s.length_m})
     h = hash_doubles(*v, h);
