@@ -34,8 +34,14 @@ endforeach()
 target_sources(ves_flight_api PRIVATE ${builtin_objects})
 target_link_libraries(ves_flight_api PUBLIC m)
 
+# The program's command line (a library of its own so tests/flight_node can parse with it).
+add_library(ves_flight_node_options STATIC src/flight_node_options.cpp)
+target_include_directories(ves_flight_node_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(ves_flight_node_options PUBLIC ves_dds)
+ves_target_warnings(ves_flight_node_options)
+
 # The program. ENABLE_EXPORTS: a dlopen'ed algorithm resolves the C API from the executable.
 add_executable(flight_node src/flight_node_main.cpp)
-target_link_libraries(flight_node PRIVATE ves_flight_api ves_dds)
+target_link_libraries(flight_node PRIVATE ves_flight_api ves_flight_node_options ves_dds)
 set_target_properties(flight_node PROPERTIES ENABLE_EXPORTS ON)
 ves_target_warnings(flight_node)

@@ -11,7 +11,7 @@ target_include_directories(ves_messages INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 set(VES_IDL_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(VES_IDL_GEN_SRCS ${VES_IDL_GEN_DIR}/vesvision.cxx ${VES_IDL_GEN_DIR}/vesvisionPubSubTypes.cxx)
 set(VES_IDL_GEN_HDRS ${VES_IDL_GEN_DIR}/vesvision.h ${VES_IDL_GEN_DIR}/vesvisionPubSubTypes.h)
-# -replace: without it fastddsgen silently keeps stale files (ARCHITECTURE.md sec. 7).
+# -replace: without it fastddsgen silently keeps stale files (and still exits with 0).
 add_custom_command(
   OUTPUT ${VES_IDL_GEN_SRCS} ${VES_IDL_GEN_HDRS}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${VES_IDL_GEN_DIR}
@@ -37,7 +37,7 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/vesvision_qos.xml
 
 # --- ves_dds -----------------------------------------------------------------------------------
 add_library(ves_dds STATIC
-  dds_node.cpp dds_convert.cpp sim_bridge.cpp flight_bridge.cpp
+  dds_node.cpp dds_command_line.cpp dds_convert.cpp sim_bridge.cpp flight_bridge.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/qos_embedded.cpp)
 set_target_properties(ves_dds PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(ves_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

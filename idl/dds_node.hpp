@@ -25,7 +25,7 @@
 
 namespace ves::dds {
 
-// Topic names (ARCHITECTURE.md sec. 2).
+// Topic names (docs/cosimulation.md).
 inline constexpr const char* kSensorsTopic = "ves/sensors";
 inline constexpr const char* kActuatorsTopic = "ves/actuators";
 inline constexpr const char* kLimitsTopic = "ves/limits";
@@ -38,9 +38,9 @@ constexpr int kMaxDomainId = 232;  // Fast DDS/RTPS port mapping limit
 
 // How a node joins DDS.
 struct DdsConfig {
-  int domain_id = 0;                    // 0..232 (__domain)
-  std::string profile = "ves_local";    // participant profile of the XML (__profile)
-  std::string qos_file;                 // XML file; empty: the embedded idl/vesvision_qos.xml
+  int domain_id = 0;                  // 0..232 (option --domain_id)
+  std::string profile = "ves_local";  // participant profile of the XML (--dds_profile)
+  std::string qos_file;  // XML file (--qos_file); empty: the embedded idl/vesvision_qos.xml
   std::string partition = "vesvision";  // all endpoints of a run share one partition
   std::string node_name = "ves_node";   // participant name (shown by DDS tools)
 };

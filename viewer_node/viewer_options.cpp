@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "dds_command_line.hpp"
+
 namespace ves::viewer {
 
 namespace {
@@ -39,11 +41,8 @@ std::string viewer_usage() {
          "The remote 3-D viewer of vesvision: subscribes to the Scene topic of a sim_node on the\n"
          "DDS domain, draws the rig and the VESVISION heads-up display, sends key presses to the\n"
          "sim as UserRequests. Attach and detach at any time; the sim never waits for it.\n"
-         "  --help                 this text\n"
-         "  --domain N             DDS domain id 0..232 (default 0)\n"
-         "  --partition NAME       DDS partition of the run (default vesvision)\n"
-         "  --profile NAME         participant profile: ves_local (default), ves_shm, ves_udp\n"
-         "  --qos-file FILE        QoS XML instead of the built-in idl/vesvision_qos.xml\n"
+         "  --help                 this text\n" +
+         dds::dds_options_usage() +
          "  --demo rig|lua         draw a built-in demo scene (70-tether rig or a 12-tether Lua\n"
          "                         model) without DDS\n"
          "  --fog | --no-fog       depth fog in the 3-D view (Table 1 fog, default on; key f)\n"
@@ -78,17 +77,13 @@ ViewerOptions parse_viewer_options(const std::vector<std::string>& args) {
         throw std::invalid_argument("viewer_node: " + a + " needs a value (see --help)");
       return args[++i];
     };
+    try {
+      if (dds::take_dds_option(args, i, o.dds)) continue;
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("viewer_node: ") + e.what());
+    }
     if (a == "--help" || a == "-h") {
       o.help = true;
-    } else if (a == "--domain") {
-      o.dds.domain_id = static_cast<int>(to_long(a, value(), 0, dds::kMaxDomainId));
-    } else if (a == "--partition") {
-      o.dds.partition = value();
-      if (o.dds.partition.empty()) bad(a, "", "must not be empty");
-    } else if (a == "--profile") {
-      o.dds.profile = value();
-    } else if (a == "--qos-file") {
-      o.dds.qos_file = value();
     } else if (a == "--demo") {
       o.demo = value();
       if (o.demo != "rig" && o.demo != "lua") bad(a, o.demo, "is not rig or lua");

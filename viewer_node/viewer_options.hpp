@@ -13,7 +13,7 @@ enum class ExitWhen { kStart, kScene, kLost };
 
 struct ViewerOptions {
   bool help = false;
-  dds::DdsConfig dds;                 // --domain, --partition, --profile, --qos-file
+  dds::DdsConfig dds;                 // --domain_id, --partition, --dds_profile, --qos_file
   std::string demo;                   // "", "rig" or "lua": draw a built-in scene without DDS
   bool fog = true;                    // seed Table 1 fog (--fog / --no-fog)
   std::string record_dir;             // record_frames: every frame to DIR/frame_NNNNNN.<format>

@@ -5,6 +5,7 @@
 //
 // Exit codes: 0 the sim finished the run, 1 error, 2 bad command line, 3 the sim disappeared
 // (with --on-sim-lost exit), 4 no sim within --wait-timeout, 130 interrupted.
+// Command line: flight_node_options.hpp (DDS options as sim_node spells them, docs/flight_api.md).
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -16,9 +17,11 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "algorithm_registry.hpp"
 #include "flight_bridge.hpp"
+#include "flight_node_options.hpp"
 #include "flight_runner.hpp"
 
 namespace {
@@ -34,102 +37,7 @@ constexpr int kExitSimLost = 3;
 constexpr int kExitNoSim = 4;
 constexpr int kExitInterrupted = 130;
 
-struct Options {
-  ves::dds::DdsConfig dds;
-  std::string algorithm = "spin_control";
-  bool realtime = false;
-  double speed = 1.0;            // realtime: sim seconds per wall second
-  bool exit_on_sim_lost = true;  // else wait for a new sim
-  double wait_timeout_s = -1;    // < 0: wait for a sim forever
-  bool quiet = false;
-};
-
-void print_help() {
-  std::printf(
-      "usage: flight_node [options]\n"
-      "Runs a plain-C flight algorithm (flight_node/include/vesflight.h) against sim_node.\n\n"
-      "  --algorithm NAME|PATH  built-in algorithm name, or a shared library exporting\n"
-      "                         flight_step() (and optionally flight_init()) [spin_control]\n"
-      "  --list-algorithms      print the built-in algorithms and exit\n"
-      "  --pacing lockstep|realtime  answer every Sensors tick (deterministic) or run on the\n"
-      "                         node's own clock from the newest sensors [lockstep]\n"
-      "  --speed X              realtime: simulated seconds per wall second [1]\n"
-      "  --domain N             DDS domain id 0..232 [0]\n"
-      "  --partition NAME       DDS partition shared with sim_node [vesvision]\n"
-      "  --profile NAME         participant profile: ves_local (shared memory + loopback),\n"
-      "                         ves_shm, ves_udp (other hosts) [ves_local]\n"
-      "  --qos-file FILE        QoS XML file (default: the built-in idl/vesvision_qos.xml)\n"
-      "  --on-sim-lost exit|wait  when sim_node disappears: exit (code 3) or wait for a new\n"
-      "                         one [exit]\n"
-      "  --wait-timeout S       give up (code 4) if no sim_node appears within S seconds [-1:\n"
-      "                         wait forever]\n"
-      "  --quiet                only errors\n"
-      "  --help                 this text\n"
-      "Exit codes: 0 sim finished, 1 error, 2 usage, 3 sim lost, 4 no sim, 130 interrupted.\n");
-}
-
-// Parses the command line; throws std::invalid_argument with the offending option.
-Options parse(int argc, char** argv, bool& done) {
-  Options o;
-  o.dds.node_name = "flight_node";
-  done = false;
-  auto value = [&](int& i) -> std::string {
-    if (i + 1 >= argc)
-      throw std::invalid_argument(std::string("option ") + argv[i] + " needs a value");
-    return argv[++i];
-  };
-  auto number = [](const std::string& option, const std::string& text) {
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (end == text.c_str() || *end != '\0' || !std::isfinite(v))
-      throw std::invalid_argument("option " + option + ": '" + text + "' is not a number");
-    return v;
-  };
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      print_help();
-      done = true;
-    } else if (a == "--list-algorithms") {
-      for (const auto& n : ves::flight::builtin_algorithm_names()) std::printf("%s\n", n.c_str());
-      done = true;
-    } else if (a == "--algorithm") {
-      o.algorithm = value(i);
-    } else if (a == "--pacing") {
-      const std::string p = value(i);
-      if (p != "lockstep" && p != "realtime")
-        throw std::invalid_argument("option --pacing: '" + p + "' is not lockstep or realtime");
-      o.realtime = p == "realtime";
-    } else if (a == "--speed") {
-      o.speed = number(a, value(i));
-      if (!(o.speed > 0)) throw std::invalid_argument("option --speed: must be positive");
-    } else if (a == "--domain") {
-      const double d = number(a, value(i));
-      if (d != static_cast<int>(d) || d < 0 || d > ves::dds::kMaxDomainId)
-        throw std::invalid_argument("option --domain: " + std::string(argv[i]) +
-                                    " is not an integer in 0..232");
-      o.dds.domain_id = static_cast<int>(d);
-    } else if (a == "--partition") {
-      o.dds.partition = value(i);
-    } else if (a == "--profile") {
-      o.dds.profile = value(i);
-    } else if (a == "--qos-file") {
-      o.dds.qos_file = value(i);
-    } else if (a == "--on-sim-lost") {
-      const std::string p = value(i);
-      if (p != "exit" && p != "wait")
-        throw std::invalid_argument("option --on-sim-lost: '" + p + "' is not exit or wait");
-      o.exit_on_sim_lost = p == "exit";
-    } else if (a == "--wait-timeout") {
-      o.wait_timeout_s = number(a, value(i));
-    } else if (a == "--quiet") {
-      o.quiet = true;
-    } else {
-      throw std::invalid_argument("unknown option '" + a + "' (see --help)");
-    }
-  }
-  return o;
-}
+using Options = ves::flight::FlightNodeOptions;  // the command line (flight_node_options.hpp)
 
 std::atomic<bool>* g_stop = nullptr;
 // SIGINT/SIGTERM: end the run cleanly (internal linkage: no symbol can clash with a plugin's).
@@ -315,13 +223,17 @@ class FlightNode {
 int main(int argc, char** argv) {
   Options options;
   try {
-    bool done = false;
-    options = parse(argc, argv, done);
-    if (done) return 0;
+    options =
+        ves::flight::parse_flight_node_options(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "flight_node: %s\n", e.what());
     return kExitUsage;
   }
+  if (options.help) std::fputs(ves::flight::flight_node_usage().c_str(), stdout);
+  if (options.list_algorithms) {
+    for (const auto& n : ves::flight::builtin_algorithm_names()) std::printf("%s\n", n.c_str());
+  }
+  if (options.help || options.list_algorithms) return 0;
   try {
     auto algorithm = ves::flight::find_algorithm(options.algorithm);
     FlightNode node(options, std::move(algorithm));

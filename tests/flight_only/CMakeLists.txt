@@ -7,7 +7,7 @@
 
 if(VES_FLIGHT_ONLY)
   include(GoogleTest)
-  ves_add_tests(${PROJECT_SOURCE_DIR}/tests/flight_node LABEL flight LIBS ves_flight_api)
+  ves_add_tests(${PROJECT_SOURCE_DIR}/tests/flight_node LABEL flight LIBS ves_flight_api ves_flight_node_options)
   return()
 endif()
 

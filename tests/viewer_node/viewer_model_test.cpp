@@ -401,6 +401,43 @@ TEST(ViewerOptions, ParsesEveryOption) {
   EXPECT_TRUE(parse_viewer_options({"--help"}).help);
 }
 
+// The DDS options in sim_node's spelling, and the earlier viewer spellings as aliases.
+TEST(ViewerOptions, DdsOptionsInSimNodeSpellingAndAliases) {
+  const ViewerOptions o = parse_viewer_options({"--domain_id", "21", "--partition", "p2",
+                                                "--dds_profile", "ves_udp", "--qos_file", "q.xml"});
+  EXPECT_EQ(o.dds.domain_id, 21);
+  EXPECT_EQ(o.dds.partition, "p2");
+  EXPECT_EQ(o.dds.profile, "ves_udp");
+  EXPECT_EQ(o.dds.qos_file, "q.xml");
+  const ViewerOptions a =
+      parse_viewer_options({"--domain", "22", "--profile", "ves_shm", "--qos-file", "r.xml"});
+  EXPECT_EQ(a.dds.domain_id, 22);
+  EXPECT_EQ(a.dds.profile, "ves_shm");
+  EXPECT_EQ(a.dds.qos_file, "r.xml");
+  const ViewerOptions d = parse_viewer_options({});
+  EXPECT_EQ(d.dds.domain_id, 0);
+  EXPECT_EQ(d.dds.profile, "ves_local");
+  EXPECT_EQ(d.dds.partition, "vesvision");
+  // Errors name the spelling given.
+  auto message = [](std::vector<std::string> args) {
+    try {
+      parse_viewer_options(args);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message({"--domain_id", "x"}),
+            "viewer_node: --domain_id: 'x' is not an integer in 0..232");
+  EXPECT_EQ(message({"--profile", ""}), "viewer_node: --profile: '' must not be empty");
+  EXPECT_EQ(message({"--partition", ""}), "viewer_node: --partition: '' must not be empty");
+  const std::string usage = viewer_usage();
+  EXPECT_NE(usage.find("--domain_id N"), std::string::npos);
+  EXPECT_NE(usage.find("(also --domain)"), std::string::npos);
+  EXPECT_NE(usage.find("--dds_profile NAME"), std::string::npos);
+  EXPECT_NE(usage.find("--qos_file FILE"), std::string::npos);
+}
+
 TEST(ViewerOptions, BadValuesNameOptionAndValue) {
   auto message = [](std::vector<std::string> args) {
     try {
