@@ -1,8 +1,12 @@
 // Clamping of flight commands to the hardware limits (seed Table 2 return codes).
 //
-// Used twice: by the flight C API (set_gun_CV, set_resistance return the values actually set at
-// once) and by the sim, which is the authority and clamps every received command again with
-// these same functions, so both sides agree bitwise.
+// Used by the flight C API, so that set_gun_CV, set_resistance and set_reel_speed return the
+// values actually set at once. The sim is the authority and clamps every received command
+// again with its own models: the gun and the potentiometer with the physics core's
+// clamp_gun_command and clamp_resistance (physics/electric/electron_gun.hpp), the reel speeds in
+// each reel (physics/string/reel.cpp; auxiliary and extra reels after Table 2's length
+// scaling). tests/app/hardware_clamp_agreement_test.cpp checks that the gun and potentiometer
+// clamps here and in the physics core agree bitwise.
 #pragma once
 
 #include <algorithm>

@@ -4,7 +4,7 @@
 // Real time: publish_sensors() every tick and poll_actuators() for the newest answer.
 // The bridge stamps every Sensors sample with this run's run_id and ignores Actuators of other
 // runs and of other ticks, so a restarted flight node or an old history can never be applied.
-// It never clamps: the sim applies ves::clamp_* (hardware_clamp.hpp) to what it receives.
+// It never clamps: the string engine clamps what it receives to the hardware limits.
 #pragma once
 
 #include <atomic>

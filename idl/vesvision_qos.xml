@@ -2,13 +2,13 @@
 <!--
   vesvision DDS QoS profiles (Fast DDS 2.9 XML). See docs/cosimulation.md.
 
-  Participant profiles (choose with `profile=` in ves::DdsConfig, or `__profile NAME` on the
+  Participant profiles (choose with `profile=` in ves::DdsConfig, or `__dds_profile NAME` on the
   command line of the nodes):
     ves_local  shared memory + UDPv4 on the loopback interface only; no network needed. Default.
     ves_shm    shared memory only (works even when the loopback interface is down).
     ves_udp    UDPv4 on every interface, for a flight_node on another host: copy this file, put
-               the other host's address into initialPeersList and pass it with __qos-file.
-  Discovery is tuned for quick start-up and quick loss detection (ARCHITECTURE.md sec. 7):
+               the other host's address into initialPeersList and pass it with __qos_file.
+  Discovery is tuned for quick start-up and quick loss detection (docs/cosimulation.md):
   lease 5 s, announcements every 0.5 s, 10 initial announcements 50 ms apart. The writers of
   sensors and actuators assert AUTOMATIC liveliness with a 1 s lease, so a killed peer is
   noticed after about 1 s (a clean exit at once).
@@ -18,7 +18,7 @@
 
   Endpoint profiles: one data_writer and one data_reader profile per topic (names
   ves_<topic>_writer / ves_<topic>_reader). Partitions are set by the program (tests use a
-  unique partition per run), the domain id by the __domain option.
+  unique partition per run), the domain id by the __domain_id option.
   ("__" stands for two dashes, which XML comments cannot contain.)
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">

@@ -1,4 +1,4 @@
-// The pacing loop of a string-engine run (ARCHITECTURE.md section 2):
+// The pacing loop of a string-engine run (docs/cosimulation.md):
 //   free      as fast as possible, the flight algorithm (option `algorithm`) linked in-process;
 //   lockstep  Sensors{k} over DDS, wait for Actuators{k} from flight_node, then advance
 //             (deterministic: bitwise identical to the same algorithm run free);

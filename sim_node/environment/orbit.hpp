@@ -2,7 +2,7 @@
 // gravitygradient, gravitygradient_alt). The same orbit drives the gravity gradient
 // (gravity_gradient.hpp) and the planetary shadow (shadow.hpp).
 //
-// Frame (docs/environment_forces.md): the Sun-spacecraft axes of ARCHITECTURE.md section 3
+// Frame (docs/environment_forces.md): the Sun-spacecraft axes of docs/architecture.md
 // (+x anti-sunward, +z ecliptic north), which do not rotate; the origin is the centre of mass.
 // The orbit lies in the plane normal to orbit_normal (default +z: the ecliptic plane, so the
 // orbit crosses the planet's shadow every revolution). Its in-plane reference direction p is the

@@ -1,6 +1,7 @@
 // The solar wind seen by the E-sail engines: ves::SolarWind::sample(t) -> density and velocity
-// in SI units and in the Sun-spacecraft frame (ARCHITECTURE.md section 3: +x anti-sunward,
-// +z ecliptic north), t in seconds since the start epoch (options yyyymmdd, hhmm, UTC).
+// in SI units and in the Sun-spacecraft frame (docs/architecture.md "Frames and units": +x
+// anti-sunward, +z ecliptic north), t in seconds since the start epoch (options yyyymmdd, hhmm,
+// UTC).
 //
 // Implementations: ConstantSolarWind (realsw=false: nSW, vSW along +x) and OmniSolarWind
 // (realsw=true: OMNI 1-min data, gaps filled statistically, linear interpolation between the

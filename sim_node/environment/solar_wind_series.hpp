@@ -1,5 +1,5 @@
 // The solar wind as a series on a grid of whole UTC minutes, in SI units and in the
-// Sun-spacecraft frame of docs/architecture (ARCHITECTURE.md section 3): +x anti-sunward,
+// Sun-spacecraft frame of docs/architecture.md ("Frames and units"): +x anti-sunward,
 // +z ecliptic north, so v = (-Vx_GSE, -Vy_GSE, Vz_GSE).
 #pragma once
 

@@ -1,4 +1,4 @@
-// Restartable state files (dump/restore) for both engines: a netCDF-4 file of named double and
+// Restartable state files (dump/restore): a netCDF-4 file of named double and
 // int64 arrays, strings and scalar global attributes (e.g. a "model_signature" that detects a
 // dump from a different model). Doubles round-trip bitwise (-0.0, subnormals, infinities, NaN).
 //
@@ -8,7 +8,9 @@
 // truncated or corrupt file, a file that is not a vesvision state file, a missing variable, a
 // wrong type or shape, a signature mismatch) is a StateFileError naming the file, the variable
 // and the reason (with netCDF's nc_strerror message where netCDF reported it).
-// Layout: docs/output_files.md. Not thread-safe (netCDF is not): use from one thread.
+// Layout: docs/output_files.md. Used today by the bodies engine's dump/restore
+// (lua/engine_state_file.cpp); the string engine has no state file. Not thread-safe (netCDF is
+// not): use from one thread.
 #pragma once
 
 #include <cstddef>

@@ -1,6 +1,7 @@
-// Planetary shadow (environment/shadow.hpp) against the conical model of ARCHITECTURE.md
-// section 4: R_sun = 696000 km, R_earth = 6378.137 km, 1 au = 149597870.7 km; umbra half-angle
-// 0.26412 deg, penumbra 0.26901 deg (1e-4 deg), and the eclipse of a circular orbit.
+// Planetary shadow (environment/shadow.hpp) against the conical model of
+// tests/validation/REFERENCES.md: R_sun = 696000 km, R_earth = 6378.137 km, 1 au = 149597870.7 km;
+// umbra half-angle 0.26412 deg, penumbra 0.26901 deg (1e-4 deg), and the eclipse of a circular
+// orbit.
 #include "environment/shadow.hpp"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // Validation: a torque-free rigid box. (1) A generic tumble conserves the energy, the angular
 // momentum vector (world frame) and the quaternion norm. (2) A spin about the intermediate axis
 // is unstable with growth rate w2 sqrt((I2-I1)(I3-I2)/(I1 I3)) (linearised Euler equations);
-// for I = (1,2,3) that is 0.57735 w2 (ARCHITECTURE.md section 4; 1 %).
+// for I = (1,2,3) that is 0.57735 w2 (tests/validation/REFERENCES.md; 1 %).
 #include <gtest/gtest.h>
 
 #include <cmath>

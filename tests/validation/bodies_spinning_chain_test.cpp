@@ -1,7 +1,7 @@
 // Validation: a chain of N equal, equally spaced beads on stiff springs from a fixed (very
 // heavy) hub, spinning in the x-y plane at Omega. Its out-of-plane modes have frequencies
-// sqrt(k (2k - 1)) Omega = 1, 2.44949, 3.87298 Omega (ARCHITECTURE.md section 4, 1e-3; exact for
-// a chain of equal beads). Each mode shape (eigenvector of the discrete problem) is excited
+// sqrt(k (2k - 1)) Omega = 1, 2.44949, 3.87298 Omega (tests/validation/REFERENCES.md, 1e-3; exact
+// for a chain of equal beads). Each mode shape (eigenvector of the discrete problem) is excited
 // with a small out-of-plane perturbation and its frequency measured from zero crossings.
 #include <gtest/gtest.h>
 

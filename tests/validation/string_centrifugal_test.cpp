@@ -1,4 +1,5 @@
-// Centrifugal tension of a steadily spinning tether with a tip mass (ARCHITECTURE.md section 4):
+// Centrifugal tension of a steadily spinning tether with a tip mass
+// (tests/validation/REFERENCES.md):
 //   T(x) = Omega^2 [M L + lambda (L^2 - x^2) / 2],  x from the hub,
 // within 1 % at Np = 30. The rig is spun up from rest by the engine's forced spin-up (so the
 // profile comes out of the dynamics, not from the initial condition).

@@ -1,4 +1,5 @@
-// Out-of-plane modes of a spinning string with the hub on the axis (ARCHITECTURE.md section 4):
+// Out-of-plane modes of a spinning string with the hub on the axis
+// (tests/validation/REFERENCES.md):
 //   no tip mass:          omega / Omega = sqrt(k (2k - 1)) = 1, 2.44949, 3.87298
 //   tip mass M = lambda L: omega / Omega = 1, 3.87298, 7.35677
 // within 1 % at Np = 30. The string starts in steady spin with a generic out-of-plane
@@ -91,7 +92,7 @@ double peak_near(const Series& s, double omega, double guess) {
 }
 
 // Without a tip mass the third mode converges at second order from below: 3.828 (-1.2 %) at
-// Np = 30, 3.862 (-0.3 %) at Np = 60 (the lumped half-mass tip; ARCHITECTURE.md's exact bead
+// Np = 30, 3.862 (-0.3 %) at Np = 60 (the lumped half-mass tip; REFERENCES.md's exact bead
 // chain has a full bead at the tip). The test runs at Np = 40 (expected -0.6 %).
 TEST(StringModes, OutOfPlaneWithoutTipMass) {
   const Series s = run_and_record(0.0, 40, 30, 48);

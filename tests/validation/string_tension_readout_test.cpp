@@ -1,4 +1,4 @@
-// The Table 2 tension reads against the analytic steady spin (ARCHITECTURE.md section 4):
+// The Table 2 tension reads against the analytic steady spin (tests/validation/REFERENCES.md):
 //   T(x) = Omega^2 [M L + lambda (L^2 - x^2) / 2],  x from the hub,
 // through get_tension / get_tip_tension / observables() (not the internal arrays), on the small
 // rig of the reported run (6 tethers x 8 points, 2 km, spin period 2500 s). Also pins the node

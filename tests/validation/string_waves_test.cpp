@@ -1,5 +1,5 @@
-// Wave speeds on a taut string (ARCHITECTURE.md section 4): longitudinal sqrt(E/rho) = 5164 m/s
-// for E = 7.2e10 Pa, rho = 2700 kg/m^3, transverse sqrt(T/lambda), both within 1 %. Measured
+// Wave speeds on a taut string (tests/validation/REFERENCES.md): longitudinal sqrt(E/rho) = 5164
+// m/s for E = 7.2e10 Pa, rho = 2700 kg/m^3, transverse sqrt(T/lambda), both within 1 %. Measured
 // from the period of the fundamental standing wave of a string held at both ends (by very
 // large end masses): omega = pi c / L. The Hoytether line (hoytether_angle 30 deg) is checked
 // against its documented effective properties.

@@ -3,7 +3,7 @@
 //
 // OML current per length of a cylinder of radius r_w at potential V > 0 above the plasma, in the
 // high-potential limit e V >> k T_e (Janhunen et al., Rev. Sci. Instrum. 81, 111301 (2010),
-// sect. on the electron current; ARCHITECTURE.md section 4):
+// sect. on the electron current; tests/validation/REFERENCES.md):
 //   dI/ds = e n (2 r_w) sqrt(2 e V / m_e),   and 0 for V <= 0 (ion collection neglected).
 // The collecting radius is the physical wire radius r_w (option rw), NOT the effective electric
 // radius rwstar: the current is carried by electrons that reach the metal surface, whereas rwstar

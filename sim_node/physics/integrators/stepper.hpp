@@ -1,5 +1,6 @@
-// The small interface every time integrator of vesvision implements: DOP853 for the bodies
-// engine and the second-order scheme of the string engine sit behind it.
+// The small interface of vesvision's time integrators for a first-order ODE system: DOP853
+// (the bodies engine's integrator) implements it. The string engine does not use it: it has
+// its own velocity-Verlet loop over the tether grid (physics/string/string_rig.cpp).
 #pragma once
 
 #include <cstddef>

@@ -3,7 +3,7 @@
 // environment/string_rig_environment.hpp implements it with a circular orbit (environment/orbit),
 // the gradient tensor (environment/gravity_gradient) and the conical shadow (environment/shadow).
 //
-// Frame: the rig's Sun-spacecraft axes (ARCHITECTURE.md section 3), origin at the rig's centre of
+// Frame: the rig's Sun-spacecraft axes (docs/architecture.md), origin at the rig's centre of
 // mass, which falls freely on the orbit (the orbit itself is not integrated: only the tidal part of
 // gravity acts on the rig). The Sun stays along -x.
 #pragma once

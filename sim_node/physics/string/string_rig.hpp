@@ -14,7 +14,7 @@
 // point per extra tether tip. Strings: main tethers 0..Nw-1 (spacecraft -> RU w), auxiliary
 // tethers (RU w -> RU w+1, reel at RU w), extra tethers (RU w -> extra tip, reel at RU w).
 //
-// Frame: Sun-spacecraft axes (ARCHITECTURE.md section 3); internally positions are kept
+// Frame: Sun-spacecraft axes (docs/architecture.md); internally positions are kept
 // relative to a floating origin that is moved onto the spacecraft every 1024 steps, velocities
 // are inertial. The rig starts in the y-z plane, spinning about +x (facing the nominal wind).
 #pragma once

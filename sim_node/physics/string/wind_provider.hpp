@@ -1,5 +1,5 @@
 // The solar wind as the string engine sees it: density and velocity vector in the
-// Sun-spacecraft frame (ARCHITECTURE.md section 3: +x anti-sunward, +z ecliptic north) as a
+// Sun-spacecraft frame (docs/architecture.md: +x anti-sunward, +z ecliptic north) as a
 // function of simulation time. The environment module plugs its OMNI-driven provider in here.
 #pragma once
 

@@ -1,6 +1,6 @@
-// E-sail thrust per length (esail_force.hpp, Janhunen 2009/2010) against ARCHITECTURE.md
-// section 4: n = 7.3e6, v = 400 km/s, V0 = 20 kV -> 453.7 nN/m, V1 = 835.2 V (1e-4);
-// dF/dz proportional to 1/r when n ~ 1/r^2.
+// E-sail thrust per length (esail_force.hpp, Janhunen 2009/2010) against
+// tests/validation/REFERENCES.md: n = 7.3e6, v = 400 km/s, V0 = 20 kV -> 453.7 nN/m, V1 = 835.2 V
+// (1e-4); dF/dz proportional to 1/r when n ~ 1/r^2.
 #include "physics/electric/esail_force.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// OML current and wire resistance against the references of ARCHITECTURE.md section 4 and
+// OML current and wire resistance against the references of tests/validation/REFERENCES.md and
 // issue 4 (ohmic drop R' I' L^2 / 2 of one 18 um aluminium wire at 20 kV in 7.3 cm^-3).
 #include "physics/electric/oml_current.hpp"
 
@@ -10,7 +10,7 @@ namespace ves {
 namespace {
 
 TEST(OmlCurrent, ReferenceValueAt12p5MicronRadius) {
-  // ARCHITECTURE.md: r_w = 12.5 um, V = 20 kV, n = 7.3e6 -> 2.4525 nA/m (1e-4).
+  // tests/validation/REFERENCES.md: r_w = 12.5 um, V = 20 kV, n = 7.3e6 -> 2.4525 nA/m (1e-4).
   const double j = oml_current_per_length_A_per_m(20e3, 7.3e6, 12.5e-6);
   EXPECT_NEAR(j / 2.4525e-9, 1.0, 1e-4);
 }

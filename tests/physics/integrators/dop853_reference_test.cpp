@@ -1,8 +1,8 @@
-// DOP853 against the reference table of ARCHITECTURE.md section 4: work counters and results of
-// Hairer's own Fortran dop853.f (driver dr_dop853.f for Van der Pol; Arenstorf orbit with
-// ITOL = 0, RTOL = ATOL = tol, HINIT, no dense output). Counts must agree exactly: any
-// difference in coefficients, error norm, step-size controller or counting convention shows
-// up here. Also checks the order conditions of the coefficient tables directly.
+// DOP853 against the reference table of tests/validation/REFERENCES.md: work counters and results
+// of Hairer's own Fortran dop853.f (driver dr_dop853.f for Van der Pol; Arenstorf orbit with ITOL =
+// 0, RTOL = ATOL = tol, HINIT, no dense output). Counts must agree exactly: any difference in
+// coefficients, error norm, step-size controller or counting convention shows up here. Also checks
+// the order conditions of the coefficient tables directly.
 #include <gtest/gtest.h>
 
 #include <cmath>

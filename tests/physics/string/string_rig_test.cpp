@@ -352,7 +352,7 @@ TEST(StringRig, TemperatureSetsTheRestLength) {
 }
 
 TEST(StringRig, SlowHeatingLengthensTheSpinningTetherByAlphaDeltaTL) {
-  // ARCHITECTURE.md section 4: 100 K on 20 km with alpha 2.31e-5 gives 46.2 m.
+  // tests/validation/REFERENCES.md: 100 K on 20 km with alpha 2.31e-5 gives 46.2 m.
   StringRigParams p;
   p.Nw = 2;
   p.Np = 20;
@@ -377,7 +377,7 @@ TEST(StringRig, SlowHeatingLengthensTheSpinningTetherByAlphaDeltaTL) {
 }
 
 TEST(StringRig, EsailForceOnAStraightTetherAcrossTheWind) {
-  // ARCHITECTURE.md section 4: 453.7 nN/m at n = 7.3e6, v = 400 km/s, V0 = 20 kV.
+  // tests/validation/REFERENCES.md: 453.7 nN/m at n = 7.3e6, v = 400 km/s, V0 = 20 kV.
   StringRigParams p = small_rig_params();
   p.Nw = 1;
   p.spinperiod = 1e12;

@@ -1,4 +1,4 @@
-// Wire thermal model (wire_thermal.hpp): equilibrium in sunlight (ARCHITECTURE.md: 295.65 K for
+// Wire thermal model (wire_thermal.hpp): equilibrium in sunlight (REFERENCES.md: 295.65 K for
 // alpha = eps, 1e-4), cooling in shadow against the analytic T(t) = (T0^-3 + 3 k t)^(-1/3),
 // second-order convergence and unconditional stability of the step, thermal expansion (46.2 m).
 #include "physics/thermal/wire_thermal.hpp"
