@@ -1,6 +1,7 @@
 include(GoogleTest)
 
 # Unit and validation tests mirror the source tree: tests/physics/bodies tests sim_node/physics/bodies.
+ves_add_tests(physics/common LABEL core LIBS ves_common)
 ves_add_tests(physics/integrators LABEL core LIBS ves_integrators)
 ves_add_tests(physics/bodies LABEL core LIBS ves_bodies)
 ves_add_tests(physics/string LABEL core LIBS ves_string)
@@ -16,7 +17,7 @@ set_tests_properties(core_purity PROPERTIES LABELS core)
 if(NOT VES_SANITIZE_CORE_ONLY)
   ves_add_tests(environment LABEL env LIBS ves_environment ves_physics)
   ves_add_tests(io LABEL io LIBS ves_io ves_physics)
-  ves_add_tests(flight_node LABEL flight LIBS ves_flight_api)
+  ves_add_tests(flight_node LABEL flight LIBS ves_flight_api ves_flight_node_options)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
     add_subdirectory(app)
   endif()

@@ -7,6 +7,7 @@
 #include "engine_state_file.hpp"
 #include "flight_commands.hpp"
 #include "physics/bodies/model_error.hpp"
+#include "physics/common/number_text.hpp"
 
 namespace ves::app {
 namespace {
@@ -212,14 +213,14 @@ void BodiesSimulation::blow_up(const std::string& what) {
       }
     }
     if (fastest >= 0.0)
-      std::cerr << "vesvision: fastest body at t = " << number_text(eng.time())
+      std::cerr << "vesvision: fastest body at t = " << exact_number_text(eng.time())
                 << " s: body handle " << culprit.id << " ("
                 << body_type_name(eng.body_data(culprit).type)
-                << "), |v| = " << number_text(fastest) << " m/s\n";
+                << "), |v| = " << exact_number_text(fastest) << " m/s\n";
   }
   try {
     runner_->dump_state(path);
-    std::cerr << "vesvision: the last good state (t = " << number_text(eng.time())
+    std::cerr << "vesvision: the last good state (t = " << exact_number_text(eng.time())
               << " s) is dumped to " << path << "\n";
   } catch (const std::exception& d) {
     std::cerr << "vesvision: could not dump the last good state: " << d.what() << "\n";
@@ -350,7 +351,7 @@ void BodiesSimulation::finish() {
 
 void BodiesSimulation::print_summary(std::ostream& out) const {
   const BodiesEngine& eng = runner_->engine();
-  out << "summary at t = " << number_text(eng.time()) << " s after " << eng.steps_done()
+  out << "summary at t = " << exact_number_text(eng.time()) << " s after " << eng.steps_done()
       << " steps of the bodies engine\n";
   const Vec3 dv = eng.delta_v();
   out << "  delta-v        " << dv.norm() << " m/s  (" << dv.x() << ", " << dv.y() << ", "

@@ -1,4 +1,4 @@
-// Restartable state files (dump/restore) for both engines: a netCDF-4 file of named double and
+// Restartable state files (dump/restore): a netCDF-4 file of named double and
 // int64 arrays, strings and scalar global attributes (e.g. a "model_signature" that detects a
 // dump from a different model). Doubles round-trip bitwise (-0.0, subnormals, infinities, NaN).
 //
@@ -12,7 +12,9 @@
 // type, shape and bytes, in the order written): a reader refuses a file whose contents do not
 // match it (a bit flip or a file edited by hand), with kCorrupt. Files of format version 1
 // (written before the checksum) are read without the check.
-// Layout: docs/output_files.md. Not thread-safe (netCDF is not): use from one thread.
+// Layout: docs/output_files.md. Used by the bodies engine's dump/restore
+// (lua/engine_state_file.cpp) and by the run checkpoints of both engines
+// (sim_node/app/checkpoint.hpp). Not thread-safe (netCDF is not): use from one thread.
 #pragma once
 
 #include <cstddef>
