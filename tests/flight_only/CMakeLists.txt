@@ -1,6 +1,7 @@
 # Building flight_node alone (VES_FLIGHT_ONLY, docs/flight_api.md "Building flight_node alone").
 #
-#   in a VES_FLIGHT_ONLY=ON tree: the flight API unit tests (tests/flight_node), nothing else
+#   in a VES_FLIGHT_ONLY=ON tree: the flight API and DDS conversion unit tests (tests/flight_node,
+#                                 tests/idl), nothing else
 #   in the full tree:             flight_only_build, which configures a fresh VES_FLIGHT_ONLY=ON
 #                                 tree of this source, builds flight_node there and checks that
 #                                 no physics/Lua/netCDF/GL dependency was looked for
@@ -8,6 +9,8 @@
 if(VES_FLIGHT_ONLY)
   include(GoogleTest)
   ves_add_tests(${PROJECT_SOURCE_DIR}/tests/flight_node LABEL flight LIBS ves_flight_api)
+  include(${PROJECT_SOURCE_DIR}/tests/flight_node/test_algorithms.cmake)
+  ves_add_tests(${PROJECT_SOURCE_DIR}/tests/idl LABEL flight LIBS ves_dds)
   return()
 endif()
 
