@@ -1,7 +1,8 @@
 # Multi-process system tests of the DDS layer: fake_sim (a SimBridge test program) drives the
 # real flight_node. Every test has its own domain id and a unique partition (fake_sim's pid).
 add_executable(fake_sim fake_sim.cpp)
-add_dependencies(fake_sim flight_node ves_test_echo_algorithm ves_algo_spin_control)
+add_dependencies(fake_sim flight_node ves_test_echo_algorithm ves_test_request_echo_algorithm
+                 ves_algo_spin_control)
 target_link_libraries(fake_sim PRIVATE ves_dds ves_flight_api)
 ves_target_warnings(fake_sim)
 
@@ -11,7 +12,8 @@ target_compile_options(ves_test_echo_algorithm PRIVATE -std=c99 -Wall -Wextra -p
 target_link_libraries(ves_test_echo_algorithm PRIVATE m)
 
 set(flight $<TARGET_FILE:flight_node> --quiet --algorithm $<TARGET_FILE:ves_test_echo_algorithm>)
-set(ves_system_domains 181 182 183 184 185 186)  # the fake_sim tests below (checked at the end)
+# The fake_sim tests below (checked at the end).
+set(ves_system_domains 181 182 183 184 185 186 187 188 189)
 add_test(NAME system_lockstep_sim_first
          COMMAND fake_sim --domain 181 --ticks 300 --flight-after-ms 1000 -- ${flight})
 add_test(NAME system_lockstep_flight_first
@@ -24,10 +26,42 @@ add_test(NAME system_lockstep_spin_control_shm
          COMMAND fake_sim --domain 185 --ticks 2000 --nw 12 --check inprocess:spin_control
                  --profile ves_shm --
                  $<TARGET_FILE:flight_node> --quiet --algorithm spin_control)
-# The shared-library copy of spin_control (dlopen) against the built-in copy in-process.
+# The shared-library copy of spin_control (dlopen) against the built-in copy in-process; its
+# state hook found by dlsym gives the built-in's state bytes.
 add_test(NAME system_lockstep_spin_control_plugin
-         COMMAND fake_sim --domain 186 --ticks 500 --nw 8 --check inprocess:spin_control --
+         COMMAND fake_sim --domain 186 --ticks 500 --nw 8 --check inprocess:spin_control
+                 --state-at 250 --expect-hook yes --
                  $<TARGET_FILE:flight_node> --quiet --algorithm $<TARGET_FILE:ves_algo_spin_control>)
+# Flight state protocol (docs/cosimulation.md): an algorithm without hook answers a state
+# request with none and has_state_hook = false.
+add_test(NAME system_lockstep_state_without_hook
+         COMMAND fake_sim --domain 187 --ticks 50 --state-at 20 --expect-hook no -- ${flight})
+# Runs "$@" and checks its exit code is 0 and its output (stdout + stderr) has the line $1.
+set(ves_expect_output [=[
+expect=$1; shift
+out=$("$@" 2>&1); rc=$?
+printf '%s
+' "$out"
+[ "$rc" -eq 0 ] || { echo "FAIL: exit code $rc, expected 0"; exit 1; }
+printf '%s
+' "$out" | grep -qF -- "$expect" || { echo "FAIL: no output line with '$expect'"; exit 1; }]=])
+# A restored run: the sim stops after tick 300 and comes back as a new run whose HardwareLimits
+# carry the state of tick 300; flight_node (waiting for a new sim) restores it and the commands
+# stay bitwise those of the uninterrupted in-process run.
+add_test(NAME system_lockstep_spin_control_restore
+         COMMAND sh -c "${ves_expect_output}" sh
+                 "flight_node: restored the flight state of 'spin_control' (" $<TARGET_FILE:fake_sim>
+                 --domain 188 --ticks 600 --nw 8 --check inprocess:spin_control --state-at 300
+                 --restart-after 300 --expect-hook yes --
+                 $<TARGET_FILE:flight_node> --algorithm spin_control --on-sim-lost wait)
+# A restored run whose state the algorithm cannot take (no hook): initialised anew, and said so.
+add_test(NAME system_lockstep_restore_without_hook
+         COMMAND sh -c "${ves_expect_output}" sh
+                 "the run continues with a freshly initialised algorithm" $<TARGET_FILE:fake_sim>
+                 --domain 189 --ticks 40 --check none --state-at 20 --restart-after 20
+                 --expect-hook no --restore-state-of spin_control --
+                 $<TARGET_FILE:flight_node> --algorithm
+                 $<TARGET_FILE:ves_test_request_echo_algorithm> --on-sim-lost wait)
 # A bad option is a usage error: exit code 2 (not a crash, not another error) and a message
 # naming the option and the bad value.
 add_test(NAME system_flight_node_usage
@@ -40,7 +74,9 @@ printf '%s\n' "$out" | grep -q "option --domain: 999 is not an integer in 0..232
                  $<TARGET_FILE:flight_node>)
 set_tests_properties(system_lockstep_sim_first system_lockstep_flight_first system_flight_killed
                      system_sim_killed system_lockstep_spin_control_shm
-                     system_lockstep_spin_control_plugin system_flight_node_usage
+                     system_lockstep_spin_control_plugin system_lockstep_state_without_hook
+                     system_lockstep_spin_control_restore system_lockstep_restore_without_hook
+                     system_flight_node_usage
                      PROPERTIES LABELS system TIMEOUT 120)
 
 

@@ -5,6 +5,14 @@
 // one answer per tick, tick numbers, command contents (tests/system/echo_algorithm.c) and the
 // clamping from the limits. Fault modes: kill the flight node mid-run (the bridge must notice
 // through liveliness and time out cleanly) or kill the sim (flight_node must exit with code 3).
+// Flight state: --state-at K asks for the algorithm's state with Sensors{K}; Actuators{K} must
+// carry one (the same bytes as the in-process reference's) if --expect-hook yes, none and
+// has_state_hook = false if --expect-hook no (has_state_hook is checked in every answer).
+// --restart-after K then stops the sim after tick K and goes on as a new run (a new SimBridge:
+// a new run_id) whose HardwareLimits carry that state, as a restored checkpoint does: with
+// --check inprocess:<algorithm> the commands must stay those of the uninterrupted run.
+// --restore-state-of ALG restores a state of the built-in ALG instead (one step of it here; not
+// the --check algorithm), e.g. into a flight algorithm without a state hook.
 // --bench prints the lock-step round-trip latency per tick (--work-us N: N us of busy work
 // between ticks, as the physics would do; --poll-us N: poll N us before blocking). Exit code 0:
 // every check passed.
@@ -25,6 +33,7 @@
 
 #include "algorithm_registry.hpp"
 #include "flight_runner.hpp"
+#include "flight_state_envelope.hpp"
 #include "hardware_clamp.hpp"
 #include "sim_bridge.hpp"
 
@@ -46,8 +55,13 @@ struct Options {
   int kill_flight_at = -1;          // SIGKILL flight after this tick
   int kill_sim_at = -1;             // SIGKILL the sim (a child) after this tick
   bool bench = false;
-  int poll_us = 0;  // SimBridge::set_poll_before_block [us]
-  int work_us = 0;  // busy computation after each tick, standing in for the physics [us]
+  int poll_us = 0;            // SimBridge::set_poll_before_block [us]
+  int work_us = 0;            // busy computation after each tick, standing in for the physics [us]
+  int state_at = -1;          // request the flight state with Sensors of this tick
+  std::string expect_hook;    // "yes" | "no" | "" (not checked)
+  int restart_after = -1;     // restore the sim as a new run after this tick (needs state_at)
+  int restart_gap_ms = 2500;  // the restored sim starts this long after the old one stopped
+  std::string restore_state_of;  // restore a state of this built-in algorithm instead
 };
 
 int failures = 0;
@@ -179,11 +193,37 @@ void busy_work(std::chrono::microseconds span) {
 }
 
 // The lock-step sim loop. progress_fd >= 0: write each finished tick there (kill-sim mode).
+// --state-at: the answer to the state request against the expectation (and the in-process
+// reference's state, which must hold the same algorithm bytes).
+void check_state_answer(const Options& o, const ves::ActuatorsData& actuators,
+                        const ves::ActuatorsData* expected) {
+  const bool want = o.expect_hook == "yes";
+  CHECK(actuators.flight_state.empty() != want, "tick %d: flight state of %zu bytes, expected %s",
+        o.state_at, actuators.flight_state.size(), want ? "one" : "none");
+  if (!want || expected == nullptr || actuators.flight_state.empty()) return;
+  const auto got = ves::flight::decode_flight_state(actuators.flight_state);
+  const auto ref = ves::flight::decode_flight_state(expected->flight_state);
+  CHECK(got.algorithm_state == ref.algorithm_state && got.flight_init_done == ref.flight_init_done,
+        "tick %d: the flight node's state differs from the in-process one", o.state_at);
+  std::printf("fake_sim: flight state of tick %d: %zu bytes ('%s')\n", o.state_at,
+              actuators.flight_state.size(), got.algorithm.c_str());
+}
+
+// --restore-state-of: the state of `algorithm` after one step of this rig.
+std::vector<std::uint8_t> state_of(const std::string& algorithm,
+                                   const ves::HardwareLimitsData& limits) {
+  ves::flight::FlightRunner runner(ves::flight::find_algorithm(algorithm));
+  runner.set_limits(limits);
+  runner.step(make_sensors(0, limits.nw, limits.dt_flightalgo_s));
+  return runner.save_state();
+}
+
 int run_sim(const Options& o, pid_t& flight_pid, int progress_fd) {
-  SimBridge bridge(o.dds);
-  bridge.set_poll_before_block(std::chrono::microseconds(o.poll_us));
+  auto bridge = std::make_unique<SimBridge>(o.dds);
+  bridge->set_poll_before_block(std::chrono::microseconds(o.poll_us));
   const auto limits = make_limits(o.nw);
-  bridge.publish_limits(limits);
+  bridge->publish_limits(limits);
+  int restarted_tick = -1;  // the first tick of the restored run
   std::printf("fake_sim: waiting for flight_node on domain %d (partition '%s') ...\n",
               o.dds.domain_id, o.dds.partition.c_str());
   std::fflush(stdout);
@@ -202,14 +242,15 @@ int run_sim(const Options& o, pid_t& flight_pid, int progress_fd) {
   int ticks_with_commands = 0;  // --check inprocess: the comparison must not be vacuous
   const auto start = Clock::now();
   for (int k = 0; k < o.ticks; ++k) {
-    const auto sensors = make_sensors(static_cast<std::uint64_t>(k), o.nw, limits.dt_flightalgo_s);
+    auto sensors = make_sensors(static_cast<std::uint64_t>(k), o.nw, limits.dt_flightalgo_s);
+    sensors.flight_state_requested = k == o.state_at;
     const auto t0 = Clock::now();
-    bridge.publish_sensors(sensors);
+    bridge->publish_sensors(sensors);
     ves::ActuatorsData actuators;
-    // Before the first answer the flight node may still be starting: a long grace.
-    const Millis grace = k == 0 ? Millis(o.timeout_ms) : Millis(0);
-    const auto result = bridge.wait_actuators(static_cast<std::uint64_t>(k), Millis(o.timeout_ms),
-                                              actuators, grace);
+    // Before the first answer (of a run) the flight node may still be starting: a long grace.
+    const Millis grace = k == 0 || k == restarted_tick ? Millis(o.timeout_ms) : Millis(0);
+    const auto result = bridge->wait_actuators(static_cast<std::uint64_t>(k), Millis(o.timeout_ms),
+                                               actuators, grace);
     const auto t1 = Clock::now();
     if (k == o.kill_flight_at + 1 && o.kill_flight_at >= 0) {
       // The flight node was killed after tick k-1: expect a clean loss within the lease.
@@ -218,14 +259,14 @@ int run_sim(const Options& o, pid_t& flight_pid, int progress_fd) {
           "fake_sim: flight node killed; wait for tick %d returned %s after %.2f s, "
           "alive=%d losses=%d\n",
           k, result == SimBridge::WaitResult::kFlightLost ? "FlightLost" : "other", waited_s,
-          bridge.flight_node_alive() ? 1 : 0, bridge.flight_node_losses());
+          bridge->flight_node_alive() ? 1 : 0, bridge->flight_node_losses());
       CHECK(result == SimBridge::WaitResult::kFlightLost, "killed flight node not noticed");
       CHECK(waited_s < 0.5 * o.timeout_ms * 1e-3 && waited_s < 4.0,
             "loss noticed only after %.2f s", waited_s);
-      CHECK(!bridge.flight_node_alive(), "flight node still reported alive");
+      CHECK(!bridge->flight_node_alive(), "flight node still reported alive");
       // A second wait times out cleanly too (no crash, no hang).
       const auto again =
-          bridge.wait_actuators(static_cast<std::uint64_t>(k), Millis(200), actuators);
+          bridge->wait_actuators(static_cast<std::uint64_t>(k), Millis(200), actuators);
       CHECK(again != SimBridge::WaitResult::kReceived, "answer from a dead flight node");
       return failures == 0 ? 0 : 1;
     }
@@ -234,18 +275,43 @@ int run_sim(const Options& o, pid_t& flight_pid, int progress_fd) {
             "tick %d: no Actuators (%s); actuators writers matched %d, alive %d, sensors "
             "readers matched %d, discarded %llu",
             k, result == SimBridge::WaitResult::kTimeout ? "timeout" : "flight lost",
-            bridge.flight_nodes_matched(), bridge.flight_node_alive() ? 1 : 0,
-            bridge.sensors_readers_matched(),
-            static_cast<unsigned long long>(bridge.discarded_actuators()));
+            bridge->flight_nodes_matched(), bridge->flight_node_alive() ? 1 : 0,
+            bridge->sensors_readers_matched(),
+            static_cast<unsigned long long>(bridge->discarded_actuators()));
       return 1;
     }
     if (k > 0) latency_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     if (o.check == "echo") check_echo(actuators, sensors, limits);
+    const ves::ActuatorsData* expected = nullptr;
     if (reference) {
       // Bitwise: operator== compares every double with ==.
-      const auto& expected = reference->step(sensors);
-      CHECK(expected == actuators, "tick %d: DDS commands differ from the in-process run", k);
+      expected = &reference->step(sensors);
+      CHECK(*expected == actuators, "tick %d: DDS commands differ from the in-process run", k);
       if (!actuators.commands.empty() || actuators.gun_set) ++ticks_with_commands;
+    }
+    if (!o.expect_hook.empty())
+      CHECK(actuators.has_state_hook == (o.expect_hook == "yes"), "tick %d: has_state_hook %d", k,
+            actuators.has_state_hook ? 1 : 0);
+    if (k == o.state_at) {
+      check_state_answer(o, actuators, expected);
+    } else {
+      CHECK(actuators.flight_state.empty(), "tick %d: a flight state nobody asked for", k);
+    }
+    if (k == o.restart_after) {
+      // The sim stops (a checkpoint was taken after tick k) and comes back as a new run.
+      bridge.reset();
+      std::printf("fake_sim: sim stopped after tick %d; restored as a new run in %d ms\n", k,
+                  o.restart_gap_ms);
+      std::fflush(stdout);
+      std::this_thread::sleep_for(Millis(o.restart_gap_ms));
+      bridge = std::make_unique<SimBridge>(o.dds);
+      bridge->set_poll_before_block(std::chrono::microseconds(o.poll_us));
+      auto restored_limits = limits;
+      restored_limits.restore_flight_state = o.restore_state_of.empty()
+                                                 ? actuators.flight_state
+                                                 : state_of(o.restore_state_of, limits);
+      bridge->publish_limits(restored_limits);
+      restarted_tick = k + 1;
     }
     if (k == o.kill_flight_at && flight_pid > 0) {
       ::kill(flight_pid, SIGKILL);
@@ -267,10 +333,10 @@ int run_sim(const Options& o, pid_t& flight_pid, int progress_fd) {
   status.node = "fake_sim";
   status.state = "finished";
   status.time_s = o.ticks * limits.dt_flightalgo_s;
-  bridge.publish_status(status);
+  bridge->publish_status(status);
   std::this_thread::sleep_for(Millis(200));  // let the final status reach the flight node
   std::printf("fake_sim: %d ticks in %.3f s, %llu stale answers discarded\n", o.ticks, total_s,
-              static_cast<unsigned long long>(bridge.discarded_actuators()));
+              static_cast<unsigned long long>(bridge->discarded_actuators()));
   if (o.bench || o.ticks >= 100)
     std::printf(
         "fake_sim: lock-step round trip per tick: median %.3f ms, p99 %.3f ms, max %.3f "
@@ -354,12 +420,31 @@ int main(int argc, char** argv) {
       o.poll_us = std::atoi(next().c_str());
     else if (a == "--work-us")
       o.work_us = std::atoi(next().c_str());
+    else if (a == "--state-at")
+      o.state_at = std::atoi(next().c_str());
+    else if (a == "--expect-hook")
+      o.expect_hook = next();
+    else if (a == "--restart-after")
+      o.restart_after = std::atoi(next().c_str());
+    else if (a == "--restart-gap-ms")
+      o.restart_gap_ms = std::atoi(next().c_str());
+    else if (a == "--restore-state-of")
+      o.restore_state_of = next();
     else if (a == "--") {
       for (++i; i < argc; ++i) o.flight.emplace_back(argv[i]);
     } else {
       std::fprintf(stderr, "fake_sim: unknown option %s\n", a.c_str());
       return 2;
     }
+  }
+  if (o.expect_hook != "" && o.expect_hook != "yes" && o.expect_hook != "no") {
+    std::fprintf(stderr, "fake_sim: --expect-hook %s is not yes or no\n", o.expect_hook.c_str());
+    return 2;
+  }
+  if (o.restart_after >= 0 && o.state_at != o.restart_after) {
+    std::fprintf(stderr, "fake_sim: --restart-after %d needs --state-at %d\n", o.restart_after,
+                 o.restart_after);
+    return 2;
   }
   try {
     if (o.kill_sim_at >= 0) return run_kill_sim(o);
