@@ -57,6 +57,8 @@ class SimBridge {
   // the CPU gets it) keeps the CPU awake for a short answer. Default 0: block at once.
   void set_poll_before_block(std::chrono::microseconds span) { poll_before_block_ = span; }
   // Real time: the newest Actuators of this run received since the last call (true), if any.
+  // Both throw std::invalid_argument for an answer whose flight_state is over 16 MiB
+  // (kMaxFlightStateBytes, dds_convert.hpp): refused, not copied.
   bool poll_actuators(ActuatorsData& out);
 
   // Blocks until a flight node's Actuators writer is matched and alive, or the timeout passes.
