@@ -41,7 +41,8 @@ const char* option_type_name(OptionType type);
 // engine as they are (no copy field by field). Member names are the option names exactly (so
 // `grep CFL` finds both). Only Options::values() gives the registry's defaults: the members
 // here are zero, and StringRigParams' in-class defaults are checked against the registry by
-// tests/io/option_defaults_test.cpp.
+// tests/io/option_defaults_test.cpp. Never declare a StringRigParams field again here: the
+// member would hide the engine's, and the engine would not see the option.
 struct SimOptions : StringRigParams {
   // --- Table 1 options that are not string-engine parameters, in the seed's order -----------
   bool record_frames{};          // record every drawn frame as an image file

@@ -30,14 +30,16 @@ add_test(NAME system_lockstep_spin_control_plugin
          COMMAND fake_sim --domain 186 --ticks 500 --nw 8 --check inprocess:spin_control --
                  $<TARGET_FILE:flight_node> --quiet --algorithm $<TARGET_FILE:ves_algo_spin_control>)
 # A bad option is a usage error: exit code 2 (not a crash, not another error) and a message
-# naming the option and the bad value.
+# naming the option as typed (documented spelling or alias) and the bad value.
 add_test(NAME system_flight_node_usage
          COMMAND sh -c [=[
-out=$("$0" --domain 999 2>&1); rc=$?
-printf '%s\n' "$out"
-[ "$rc" -eq 2 ] || { echo "FAIL: exit code $rc, expected 2 (usage error)"; exit 1; }
-printf '%s\n' "$out" | grep -q "option --domain: 999 is not an integer in 0..232" ||
-  { echo "FAIL: no usage message naming --domain 999"; exit 1; }]=]
+for option in --domain_id --domain; do
+  out=$("$0" $option 999 2>&1); rc=$?
+  printf '%s\n' "$out"
+  [ "$rc" -eq 2 ] || { echo "FAIL: $option: exit code $rc, expected 2 (usage error)"; exit 1; }
+  printf '%s\n' "$out" | grep -q "option $option: '999' is not an integer in 0..232" ||
+    { echo "FAIL: no usage message naming $option 999"; exit 1; }
+done]=]
                  $<TARGET_FILE:flight_node>)
 set_tests_properties(system_lockstep_sim_first system_lockstep_flight_first system_flight_killed
                      system_sim_killed system_lockstep_spin_control_shm

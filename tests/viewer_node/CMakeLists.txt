@@ -4,7 +4,10 @@
 #                       screenshots checked by pixel analysis (each test its own X server and
 #                       DDS domain 211..219)
 add_executable(viewer_model_test viewer_model_test.cpp)
-target_link_libraries(viewer_model_test PRIVATE ves_viewer_core GTest::gtest GTest::gtest_main)
+# ves_io: the viewer's defaults of seed Table 1 options (fog) are checked against sim_node's
+# option registry.
+target_link_libraries(viewer_model_test PRIVATE ves_viewer_core ves_io GTest::gtest
+                      GTest::gtest_main)
 ves_target_warnings(viewer_model_test)
 gtest_discover_tests(viewer_model_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS viewer)
 

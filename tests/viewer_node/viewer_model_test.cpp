@@ -12,6 +12,7 @@
 #include "demo_scene.hpp"
 #include "hud_layout.hpp"
 #include "image_file.hpp"
+#include "io/options.hpp"
 #include "viewer_model.hpp"
 #include "viewer_options.hpp"
 
@@ -436,6 +437,12 @@ TEST(ViewerOptions, DdsOptionsInSimNodeSpellingAndAliases) {
   EXPECT_NE(usage.find("(also --domain)"), std::string::npos);
   EXPECT_NE(usage.find("--dds_profile NAME"), std::string::npos);
   EXPECT_NE(usage.find("--qos_file FILE"), std::string::npos);
+}
+
+// The viewer implements the seed's Table 1 option fog; its default is the registry's.
+TEST(ViewerOptions, Table1DefaultsAreTheOptionRegistrys) {
+  EXPECT_EQ(parse_viewer_options({}).fog, io::Options().get<bool>("fog"));
+  EXPECT_EQ(ModelConfig{}.fog, io::Options().get<bool>("fog"));
 }
 
 TEST(ViewerOptions, BadValuesNameOptionAndValue) {
