@@ -4,15 +4,15 @@
 
 #include <stdexcept>
 
+#include "physics/common/fnv1a.hpp"
+
 namespace ves::app {
 namespace {
 
 std::uint64_t fnv1a_text(std::uint64_t h, const std::string& text) {
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
+  Fnv1a64 f(h);
+  f.add_text(text);
+  return f.value();
 }
 
 // One CSV field: quoted when it holds a comma, a quote or a line break (RFC 4180).
@@ -45,7 +45,7 @@ EventLog::EventLog(const std::string& path, const io::StateFileReader* restore) 
                              "' of the checkpointed run: it cannot be opened");
   std::string head(bytes, '\0');
   const std::size_t got = std::fread(head.data(), 1, head.size(), file_.get());
-  if (got != bytes || fnv1a_text(0xcbf29ce484222325ull, head) != static_cast<std::uint64_t>(at[1]))
+  if (got != bytes || fnv1a_text(Fnv1a64::kOffsetBasis, head) != static_cast<std::uint64_t>(at[1]))
     throw std::runtime_error("cannot continue the events file '" + path_ +
                              "': it is not the checkpointed run's (or is shorter)");
   if (::ftruncate(fileno(file_.get()), static_cast<off_t>(bytes)) != 0)

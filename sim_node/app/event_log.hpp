@@ -13,6 +13,7 @@
 
 #include "io/state_file.hpp"
 #include "messages.hpp"
+#include "physics/common/fnv1a.hpp"
 
 namespace ves::app {
 
@@ -41,7 +42,7 @@ class EventLog {
   std::string path_;
   std::unique_ptr<std::FILE, FileCloser> file_;
   std::uint64_t bytes_ = 0;                     // bytes in the file
-  std::uint64_t hash_ = 0xcbf29ce484222325ull;  // FNV-1a 64 of them
+  std::uint64_t hash_ = Fnv1a64::kOffsetBasis;  // FNV-1a 64 of them
   std::vector<EventData> pending_;
 };
 

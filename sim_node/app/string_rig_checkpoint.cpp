@@ -18,10 +18,6 @@ void unflat(const std::vector<double>& a, std::vector<Vec3>& out) {
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = Vec3(a[3 * i], a[3 * i + 1], a[3 * i + 2]);
 }
 
-std::vector<std::int64_t> ints(const std::vector<char>& v) {
-  return std::vector<std::int64_t>(v.begin(), v.end());
-}
-
 // Scalars of the state, in one array each of doubles and of integers (the order is the format).
 std::vector<double> scalar_doubles(const StringRigState& s) {
   return {s.time_s,
@@ -43,24 +39,40 @@ std::vector<double> scalar_doubles(const StringRigState& s) {
 
 void set_scalar_doubles(const std::vector<double>& d, StringRigState& s) {
   std::size_t i = 0;
-  for (double* p : {&s.time_s, &s.additional_force_N_per_m, &s.spin_phase_rad,
-                    &s.revolution_mark_rad, &s.last_revolution_s, &s.spin_period_s,
-                    &s.gun_current_A, &s.gun_voltage_V, &s.sc_potential_V, &s.gun_escaping_A,
-                    &s.collected_A, &s.next_electric_s, &s.last_thermal_s, &s.next_thermal_s,
-                    &s.next_coulomb_s})
+  for (double* p :
+       {&s.time_s, &s.additional_force_N_per_m, &s.spin_phase_rad, &s.revolution_mark_rad,
+        &s.last_revolution_s, &s.spin_period_s, &s.gun_current_A, &s.gun_voltage_V,
+        &s.sc_potential_V, &s.gun_escaping_A, &s.collected_A, &s.next_electric_s, &s.last_thermal_s,
+        &s.next_thermal_s, &s.next_coulomb_s})
     *p = d[i++];
 }
 
 std::vector<double> vectors3(const StringRigState& s) {
   const Quat& q = s.sc_attitude;
-  return {s.origin_offset_m.x(),  s.origin_offset_m.y(),  s.origin_offset_m.z(),
-          s.impulse_thrust_Ns.x(), s.impulse_thrust_Ns.y(), s.impulse_thrust_Ns.z(),
-          s.impulse_total_Ns.x(),  s.impulse_total_Ns.y(),  s.impulse_total_Ns.z(),
-          s.thrust_N.x(),          s.thrust_N.y(),          s.thrust_N.z(),
-          s.external_N.x(),        s.external_N.y(),        s.external_N.z(),
-          s.sc_angmom_Nms.x(),     s.sc_angmom_Nms.y(),     s.sc_angmom_Nms.z(),
-          s.sc_torque_Nm.x(),      s.sc_torque_Nm.y(),      s.sc_torque_Nm.z(),
-          q.w(),                   q.x(),                   q.y(),
+  return {s.origin_offset_m.x(),
+          s.origin_offset_m.y(),
+          s.origin_offset_m.z(),
+          s.impulse_thrust_Ns.x(),
+          s.impulse_thrust_Ns.y(),
+          s.impulse_thrust_Ns.z(),
+          s.impulse_total_Ns.x(),
+          s.impulse_total_Ns.y(),
+          s.impulse_total_Ns.z(),
+          s.thrust_N.x(),
+          s.thrust_N.y(),
+          s.thrust_N.z(),
+          s.external_N.x(),
+          s.external_N.y(),
+          s.external_N.z(),
+          s.sc_angmom_Nms.x(),
+          s.sc_angmom_Nms.y(),
+          s.sc_angmom_Nms.z(),
+          s.sc_torque_Nm.x(),
+          s.sc_torque_Nm.y(),
+          s.sc_torque_Nm.z(),
+          q.w(),
+          q.x(),
+          q.y(),
           q.z()};
 }
 
@@ -80,41 +92,65 @@ constexpr std::size_t kReelInts = 5;
 
 }  // namespace
 
+// The per-node, per-string, per-tether and per-point double arrays of the state, in the order
+// of the format. They go into one variable (with their sizes in another): every variable of an
+// HDF5 file costs about a millisecond to write, so few large ones keep a checkpoint cheap.
+template <typename State, typename Vector>
+std::vector<Vector*> double_arrays(State& s) {
+  return {&s.x,
+          &s.y,
+          &s.z,
+          &s.vx,
+          &s.vy,
+          &s.vz,
+          &s.fx,
+          &s.fy,
+          &s.fz,
+          &s.mass_kg,
+          &s.tension_N,
+          &s.rest_factor,
+          &s.temperature_K,
+          &s.potential_V,
+          &s.length_m,
+          &s.point_base_mass_kg,
+          &s.thrust_scalar_N,
+          &s.resistance_Ohm,
+          &s.tether_current_A,
+          &s.potdrop_V,
+          &s.coulomb_fx,
+          &s.coulomb_fy,
+          &s.coulomb_fz};
+}
+template <typename State, typename Vector>
+std::vector<Vector*> point_arrays(State& s) {
+  return {&s.point_r, &s.point_v, &s.point_f, &s.thrust_vector_N};
+}
+
 void put_rig_state(io::StateFileWriter& w, const StringRigState& s) {
   w.put_doubles("rig.scalars", scalar_doubles(s));
   w.put_doubles("rig.vectors", vectors3(s));
-  w.put_int64s("rig.ints", {s.step_count, s.phase_tether, s.electric_dirty});
-  const std::pair<const char*, const std::vector<double>*> arrays[] = {
-      {"rig.x", &s.x},
-      {"rig.y", &s.y},
-      {"rig.z", &s.z},
-      {"rig.vx", &s.vx},
-      {"rig.vy", &s.vy},
-      {"rig.vz", &s.vz},
-      {"rig.fx", &s.fx},
-      {"rig.fy", &s.fy},
-      {"rig.fz", &s.fz},
-      {"rig.mass_kg", &s.mass_kg},
-      {"rig.tension_N", &s.tension_N},
-      {"rig.rest_factor", &s.rest_factor},
-      {"rig.temperature_K", &s.temperature_K},
-      {"rig.potential_V", &s.potential_V},
-      {"rig.length_m", &s.length_m},
-      {"rig.point_base_mass_kg", &s.point_base_mass_kg},
-      {"rig.thrust_scalar_N", &s.thrust_scalar_N},
-      {"rig.resistance_Ohm", &s.resistance_Ohm},
-      {"rig.tether_current_A", &s.tether_current_A},
-      {"rig.potdrop_V", &s.potdrop_V},
-      {"rig.coulomb_fx", &s.coulomb_fx},
-      {"rig.coulomb_fy", &s.coulomb_fy},
-      {"rig.coulomb_fz", &s.coulomb_fz}};
-  for (const auto& [name, values] : arrays) w.put_doubles(name, *values);
-  w.put_int64s("rig.root_attached", ints(s.root_attached));
-  w.put_int64s("rig.thrust_scalar_mode", ints(s.thrust_scalar_mode));
-  w.put_doubles("rig.point_r", flat(s.point_r), {s.point_r.size(), 3});
-  w.put_doubles("rig.point_v", flat(s.point_v), {s.point_v.size(), 3});
-  w.put_doubles("rig.point_f", flat(s.point_f), {s.point_f.size(), 3});
-  w.put_doubles("rig.thrust_vector_N", flat(s.thrust_vector_N), {s.thrust_vector_N.size(), 3});
+  std::vector<double> flat_values;
+  std::vector<std::int64_t> sizes;
+  for (const std::vector<double>* a :
+       double_arrays<const StringRigState, const std::vector<double>>(s)) {
+    flat_values.insert(flat_values.end(), a->begin(), a->end());
+    sizes.push_back(static_cast<std::int64_t>(a->size()));
+  }
+  for (const std::vector<Vec3>* a :
+       point_arrays<const StringRigState, const std::vector<Vec3>>(s)) {
+    const std::vector<double> f = flat(*a);
+    flat_values.insert(flat_values.end(), f.begin(), f.end());
+    sizes.push_back(static_cast<std::int64_t>(f.size()));
+  }
+  w.put_doubles("rig.arrays", flat_values);
+  // Integers: step count, phase tether, electric_dirty, then the char arrays, then the sizes.
+  std::vector<std::int64_t> ints = {s.step_count, s.phase_tether, s.electric_dirty};
+  for (const std::vector<char>* a : {&s.root_attached, &s.thrust_scalar_mode}) {
+    ints.insert(ints.end(), a->begin(), a->end());
+    sizes.push_back(static_cast<std::int64_t>(a->size()));
+  }
+  w.put_int64s("rig.ints", ints);
+  w.put_int64s("rig.array_sizes", sizes);
 
   std::vector<double> reel_d;
   std::vector<std::int64_t> reel_i;
@@ -126,9 +162,9 @@ void put_rig_state(io::StateFileWriter& w, const StringRigState& s) {
     for (int k = 0; k < 4; ++k)
       reel_d.insert(reel_d.end(),
                     {r.phase_acc_m_per_s2[k], r.phase_end_s[k], r.phase_end_speed[k]});
-    reel_i.insert(reel_i.end(), {static_cast<std::int64_t>(r.mode),
-                                 static_cast<std::int64_t>(r.status), r.n_phases, r.current_phase,
-                                 static_cast<std::int64_t>(r.mode_after)});
+    reel_i.insert(reel_i.end(),
+                  {static_cast<std::int64_t>(r.mode), static_cast<std::int64_t>(r.status),
+                   r.n_phases, r.current_phase, static_cast<std::int64_t>(r.mode_after)});
   }
   w.put_doubles("rig.reel_real", reel_d, {s.reels.size(), kReelDoubles});
   w.put_int64s("rig.reel_int", reel_i, {s.reels.size(), kReelInts});
@@ -137,48 +173,48 @@ void put_rig_state(io::StateFileWriter& w, const StringRigState& s) {
 void get_rig_state(const io::StateFileReader& r, StringRigState& s) {
   set_scalar_doubles(r.get_doubles("rig.scalars", {scalar_doubles(s).size()}), s);
   set_vectors3(r.get_doubles("rig.vectors", {vectors3(s).size()}), s);
-  const std::vector<std::int64_t> ints3 = r.get_int64s("rig.ints", {3});
-  s.step_count = ints3[0];
-  s.phase_tether = static_cast<int>(ints3[1]);
-  s.electric_dirty = static_cast<char>(ints3[2]);
-  const std::pair<const char*, std::vector<double>*> arrays[] = {
-      {"rig.x", &s.x},
-      {"rig.y", &s.y},
-      {"rig.z", &s.z},
-      {"rig.vx", &s.vx},
-      {"rig.vy", &s.vy},
-      {"rig.vz", &s.vz},
-      {"rig.fx", &s.fx},
-      {"rig.fy", &s.fy},
-      {"rig.fz", &s.fz},
-      {"rig.mass_kg", &s.mass_kg},
-      {"rig.tension_N", &s.tension_N},
-      {"rig.rest_factor", &s.rest_factor},
-      {"rig.temperature_K", &s.temperature_K},
-      {"rig.potential_V", &s.potential_V},
-      {"rig.length_m", &s.length_m},
-      {"rig.point_base_mass_kg", &s.point_base_mass_kg},
-      {"rig.thrust_scalar_N", &s.thrust_scalar_N},
-      {"rig.resistance_Ohm", &s.resistance_Ohm},
-      {"rig.tether_current_A", &s.tether_current_A},
-      {"rig.potdrop_V", &s.potdrop_V},
-      {"rig.coulomb_fx", &s.coulomb_fx},
-      {"rig.coulomb_fy", &s.coulomb_fy},
-      {"rig.coulomb_fz", &s.coulomb_fz}};
-  for (const auto& [name, values] : arrays) *values = r.get_doubles(name, {values->size()});
-  const auto chars = [&r](const char* name, std::vector<char>& out) {
-    const std::vector<std::int64_t> v = r.get_int64s(name, {out.size()});
-    for (std::size_t i = 0; i < out.size(); ++i) out[i] = static_cast<char>(v[i]);
-  };
-  chars("rig.root_attached", s.root_attached);
-  chars("rig.thrust_scalar_mode", s.thrust_scalar_mode);
-  const auto points = [&r](const char* name, std::vector<Vec3>& out) {
-    unflat(r.get_doubles(name, {out.size(), 3}), out);
-  };
-  points("rig.point_r", s.point_r);
-  points("rig.point_v", s.point_v);
-  points("rig.point_f", s.point_f);
-  points("rig.thrust_vector_N", s.thrust_vector_N);
+  // The sizes the file holds must be this rig's (same Nw, Np, Npaux, aux and extra tethers).
+  const std::vector<std::vector<double>*> doubles =
+      double_arrays<StringRigState, std::vector<double>>(s);
+  const std::vector<std::vector<Vec3>*> points = point_arrays<StringRigState, std::vector<Vec3>>(s);
+  std::vector<std::int64_t> expected;
+  std::size_t n_doubles = 0, n_chars = 0;
+  for (const auto* a : doubles) {
+    expected.push_back(static_cast<std::int64_t>(a->size()));
+    n_doubles += a->size();
+  }
+  for (const auto* a : points) {
+    expected.push_back(static_cast<std::int64_t>(3 * a->size()));
+    n_doubles += 3 * a->size();
+  }
+  for (const std::vector<char>* a : {&s.root_attached, &s.thrust_scalar_mode}) {
+    expected.push_back(static_cast<std::int64_t>(a->size()));
+    n_chars += a->size();
+  }
+  if (r.get_int64s("rig.array_sizes") != expected)
+    throw io::StateFileError(io::StateFileError::Kind::kShapeMismatch,
+                             "checkpoint '" + r.path() +
+                                 "' holds a rig of another topology (Nw, Np, Npaux, auxtethers "
+                                 "or extratethers differ from this run's)");
+  const std::vector<double> values = r.get_doubles("rig.arrays", {n_doubles});
+  std::size_t at = 0;
+  for (std::vector<double>* a : doubles) {
+    std::copy(values.begin() + long(at), values.begin() + long(at + a->size()), a->begin());
+    at += a->size();
+  }
+  for (std::vector<Vec3>* a : points) {
+    unflat(
+        std::vector<double>(values.begin() + long(at), values.begin() + long(at + 3 * a->size())),
+        *a);
+    at += 3 * a->size();
+  }
+  const std::vector<std::int64_t> ints = r.get_int64s("rig.ints", {3 + n_chars});
+  s.step_count = ints[0];
+  s.phase_tether = static_cast<int>(ints[1]);
+  s.electric_dirty = static_cast<char>(ints[2]);
+  std::size_t k = 3;
+  for (std::vector<char>* a : {&s.root_attached, &s.thrust_scalar_mode})
+    for (char& c : *a) c = static_cast<char>(ints[k++]);
 
   const std::vector<double> reel_d = r.get_doubles("rig.reel_real", {s.reels.size(), kReelDoubles});
   const std::vector<std::int64_t> reel_i =

@@ -11,6 +11,8 @@
 #include <cstdio>
 #include <cstring>
 
+#include "physics/common/fnv1a.hpp"
+
 namespace ves::io {
 
 namespace {
@@ -24,12 +26,9 @@ constexpr const char* kHashAttribute = "vesvision_content_fnv1a64";
 
 // FNV-1a 64 over raw bytes, continuing from h.
 std::uint64_t fnv1a(std::uint64_t h, const void* data, std::size_t n) {
-  const unsigned char* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= p[i];
-    h *= 1099511628211ull;
-  }
-  return h;
+  Fnv1a64 f(h);
+  f.add_bytes(data, n);
+  return f.value();
 }
 
 // The part of the content checksum one variable adds: name, type, shape, then its bytes.
@@ -147,10 +146,14 @@ int StateFileWriter::define_array(const std::string& name, int nc_type,
   if (nc_inq_varid(ncid_, name.c_str(), &existing) == NC_NOERR) {
     throw StateFileError(Kind::kBadArgument, who + "a variable of that name was already written");
   }
-  check(nc_redef(ncid_), "nc_redef");
+  // The file stays in define mode until commit(): defining every variable first and writing
+  // them all after one nc_enddef is many times faster than a define/write cycle per variable.
+  // Dimensions are shared by length and position ("n30_0"): each one is an HDF5 dataset of its
+  // own, so one per variable would double the file's objects and its write time.
   std::vector<int> dims(shape.size());
   for (std::size_t i = 0; i < shape.size(); ++i) {
-    const std::string dim_name = name + "_dim" + std::to_string(i);
+    const std::string dim_name = "n" + std::to_string(shape[i]) + "_" + std::to_string(i);
+    if (nc_inq_dimid(ncid_, dim_name.c_str(), &dims[i]) == NC_NOERR) continue;
     // A zero length would mean NC_UNLIMITED; netCDF-4 allows several unlimited dimensions, and
     // one that is never written has length 0, which is what an empty array needs.
     check(nc_def_dim(ncid_, dim_name.c_str(), shape[i], &dims[i]), "nc_def_dim(" + dim_name + ")");
@@ -158,7 +161,6 @@ int StateFileWriter::define_array(const std::string& name, int nc_type,
   int var = -1;
   check(nc_def_var(ncid_, name.c_str(), nc_type, static_cast<int>(dims.size()), dims.data(), &var),
         "nc_def_var(" + name + ")");
-  check(nc_enddef(ncid_), "nc_enddef");
   return var;
 }
 
@@ -185,7 +187,7 @@ void StateFileWriter::put_doubles(const std::string& name, const double* values,
   std::size_t count = 1;
   for (std::size_t n : shape) count *= n;
   const int var = define_array(name, NC_DOUBLE, shape, count);
-  if (count > 0) check(nc_put_var_double(ncid_, var, values), "nc_put_var_double(" + name + ")");
+  if (count > 0) pending_.push_back({var, NC_DOUBLE, name, std::string(reinterpret_cast<const char*>(values), count * sizeof(double))});
   hash_content(name, NC_DOUBLE, shape.empty() ? std::vector<std::size_t>{count} : shape, values,
                count * sizeof(double));
 }
@@ -200,7 +202,7 @@ void StateFileWriter::put_bytes(const std::string& name, const std::vector<std::
   check_open("put_bytes");
   const int var = define_array(name, NC_UBYTE, {}, values.size());
   if (!values.empty())
-    check(nc_put_var_uchar(ncid_, var, values.data()), "nc_put_var_uchar(" + name + ")");
+    pending_.push_back({var, NC_UBYTE, name, std::string(values.begin(), values.end())});
   hash_content(name, NC_UBYTE, {values.size()}, values.data(), values.size());
 }
 
@@ -208,11 +210,11 @@ void StateFileWriter::put_int64s(const std::string& name, const std::vector<std:
                                  const std::vector<std::size_t>& shape) {
   check_open("put_int64s");
   const int var = define_array(name, NC_INT64, shape, values.size());
-  if (!values.empty()) {
-    std::vector<long long> buffer(values.begin(), values.end());
-    check(nc_put_var_longlong(ncid_, var, buffer.data()), "nc_put_var_longlong(" + name + ")");
-  }
   std::vector<long long> bits(values.begin(), values.end());
+  if (!values.empty())
+    pending_.push_back({var, NC_INT64, name,
+                        std::string(reinterpret_cast<const char*>(bits.data()),
+                                    bits.size() * sizeof(long long))});
   hash_content(name, NC_INT64, shape.empty() ? std::vector<std::size_t>{values.size()} : shape,
                bits.data(), bits.size() * sizeof(long long));
 }
@@ -232,12 +234,9 @@ void StateFileWriter::put_string(const std::string& name, const std::string& val
     throw StateFileError(Kind::kBadArgument, "StateFileWriter::put_string '" + name +
                                                  "': a variable of that name was already written");
   }
-  check(nc_redef(ncid_), "nc_redef");
   int var = -1;
   check(nc_def_var(ncid_, name.c_str(), NC_STRING, 0, nullptr, &var), "nc_def_var(" + name + ")");
-  check(nc_enddef(ncid_), "nc_enddef");
-  const char* text = value.c_str();
-  check(nc_put_var_string(ncid_, var, &text), "nc_put_var_string(" + name + ")");
+  pending_.push_back({var, NC_STRING, name, value});
   hash_content(name, NC_STRING, {}, value.data(), value.size());
 }
 
@@ -271,6 +270,37 @@ void StateFileWriter::commit() {
   const long long hash = static_cast<long long>(content_hash_);
   check(nc_put_att_longlong(ncid_, NC_GLOBAL, kHashAttribute, NC_INT64, 1, &hash),
         "nc_put_att(checksum)");
+  try {
+    check(nc_enddef(ncid_), "nc_enddef");
+    for (const PendingData& d : pending_) {
+      switch (d.nc_type) {
+        case NC_DOUBLE:
+          check(nc_put_var_double(ncid_, d.var, reinterpret_cast<const double*>(d.bytes.data())),
+                "nc_put_var_double(" + d.name + ")");
+          break;
+        case NC_INT64:
+          check(nc_put_var_longlong(ncid_, d.var,
+                                    reinterpret_cast<const long long*>(d.bytes.data())),
+                "nc_put_var_longlong(" + d.name + ")");
+          break;
+        case NC_UBYTE:
+          check(nc_put_var_uchar(ncid_, d.var,
+                                 reinterpret_cast<const unsigned char*>(d.bytes.data())),
+                "nc_put_var_uchar(" + d.name + ")");
+          break;
+        default: {
+          const char* text = d.bytes.c_str();
+          check(nc_put_var_string(ncid_, d.var, &text), "nc_put_var_string(" + d.name + ")");
+        }
+      }
+    }
+  } catch (...) {
+    nc_close(ncid_);
+    ncid_ = -1;
+    std::remove(part_path_.c_str());
+    throw;
+  }
+  pending_.clear();
   const int status = nc_close(ncid_);
   ncid_ = -1;
   if (status != NC_NOERR) {
@@ -352,7 +382,7 @@ void StateFileReader::verify_content_hash() const {
                                              " attribute (an incomplete or edited file)");
   int nvars = 0;
   check(nc_inq_nvars(ncid_, &nvars), "nc_inq_nvars");
-  std::uint64_t h = 0xcbf29ce484222325ull;
+  std::uint64_t h = Fnv1a64::kOffsetBasis;
   for (int var = 0; var < nvars; ++var) {  // variable ids follow the order of writing
     char name_buf[NC_MAX_NAME + 1] = {0};
     check(nc_inq_varname(ncid_, var, name_buf), "nc_inq_varname");

@@ -91,6 +91,14 @@ class StateFileWriter {
   std::string part_path_;
   int ncid_ = -1;
   std::uint64_t content_hash_ = 0xcbf29ce484222325ull;  // FNV-1a 64 offset basis
+  // Variables defined but not yet written (commit() writes them after one nc_enddef).
+  struct PendingData {
+    int var;
+    int nc_type;
+    std::string name;
+    std::string bytes;  // the values' bytes (text for strings)
+  };
+  std::vector<PendingData> pending_;
 };
 
 class StateFileReader {

@@ -18,6 +18,7 @@
 #include <stdexcept>
 
 #include "io/netcdf_error.hpp"
+#include "physics/common/fnv1a.hpp"
 #include "physics/common/number_text.hpp"
 
 namespace ves::io {
@@ -183,11 +184,9 @@ void TimeSeriesWriter::open_csv() {
 
 namespace {
 std::uint64_t fnv1a_update(std::uint64_t h, const char* p, std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= static_cast<unsigned char>(p[i]);
-    h *= 1099511628211ull;
-  }
-  return h;
+  Fnv1a64 f(h);
+  f.add_bytes(p, n);
+  return f.value();
 }
 }  // namespace
 
@@ -198,7 +197,7 @@ void TimeSeriesWriter::resume_csv(const TimeSeriesResume& at) {
     throw std::runtime_error("TimeSeriesWriter: cannot continue '" + path +
                              "' from the checkpoint: " + std::strerror(errno));
   // The first csv_bytes must be this run's: hash them as they are read back.
-  std::uint64_t h = 0xcbf29ce484222325ull, left = at.csv_bytes;
+  std::uint64_t h = Fnv1a64::kOffsetBasis, left = at.csv_bytes;
   char buf[1 << 16];
   while (left > 0) {
     const ssize_t n = ::read(csv_fd_, buf, std::min<std::uint64_t>(left, sizeof buf));
