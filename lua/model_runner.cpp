@@ -12,6 +12,7 @@
 #include "engine_state_file.hpp"
 #include "io/timeseries_writer.hpp"
 #include "physics/bodies/model_error.hpp"
+#include "physics/common/number_text.hpp"
 
 namespace ves::lua {
 
@@ -24,13 +25,6 @@ lua_State* volatile g_active_lua = nullptr;
 void stop_hook(lua_State* L, lua_Debug*) {
   lua_sethook(L, nullptr, 0, 0);
   luaL_error(L, "interrupted by a signal");
-}
-
-std::string number_text(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
 }
 
 bool ends_with(const std::string& s, const std::string& suffix) {
@@ -76,18 +70,18 @@ std::string column_name(const std::string& label) {
 }  // namespace
 
 void BodyOutput::record(const BodiesEngine& engine) {
-    for (const BodyColumns& b : bodies) {
-      const BodyData d = engine.body_data(b.body);
-      writer->set(b.r, d.r_m.data(), 3);
-      writer->set(b.v, d.v_m_s.data(), 3);
-      if (b.rigid) {
-        const double q[4] = {d.qs, d.qx, d.qy, d.qz};
-        writer->set(b.q, q, 4);
-        writer->set(b.L, d.L_Nms.data(), 3);
-      }
+  for (const BodyColumns& b : bodies) {
+    const BodyData d = engine.body_data(b.body);
+    writer->set(b.r, d.r_m.data(), 3);
+    writer->set(b.v, d.v_m_s.data(), 3);
+    if (b.rigid) {
+      const double q[4] = {d.qs, d.qx, d.qy, d.qz};
+      writer->set(b.q, q, 4);
+      writer->set(b.L, d.L_Nms.data(), 3);
     }
-    for (const ForceColumn& f : forces) writer->set(f.column, engine.force_value(f.force));
-    writer->write_record(engine.time());
+  }
+  for (const ForceColumn& f : forces) writer->set(f.column, engine.force_value(f.force));
+  writer->write_record(engine.time());
 }
 
 std::unique_ptr<BodyOutput> make_body_output(lua_State* L, BodiesEngine& engine,
@@ -159,6 +153,7 @@ std::unique_ptr<BodyOutput> make_body_output(lua_State* L, BodiesEngine& engine,
   wo.format = format;
   wo.title = "vesvision bodies engine output of " + o.model_path;
   wo.resume = o.resume;
+  wo.flush_every = o.flush_every;
   out->writer = std::make_unique<io::TimeSeriesWriter>(wo, columns);
   for (const auto& [label, h] : bodies) {
     BodyOutput::BodyColumns b;
@@ -177,8 +172,8 @@ std::unique_ptr<BodyOutput> make_body_output(lua_State* L, BodiesEngine& engine,
     out->forces.push_back({h, out->writer->column(column_name(label) + "_tension")});
   out->interval_s = o.output_interval_s.value_or(engine.params().dt_s);
   if (!(out->interval_s > 0.0) || !std::isfinite(out->interval_s))
-    throw std::invalid_argument("output interval (dt_output) = " + number_text(out->interval_s) +
-                                " must be positive");
+    throw std::invalid_argument("output interval (dt_output) = " +
+                                significant_digits_text(out->interval_s, 17) + " must be positive");
   out->next_time_s = engine.time();
   return out;
 }
@@ -283,7 +278,7 @@ bool ModelRunner::handle_key(const std::string& key) {
   const std::string name = table_key(key);
   const io::KeyBinding* b = io::apply_key(name, user_requests_);
   if (b == nullptr) return false;  // unbound, or a viewer key (q/Esc: the viewer closes)
-  log_ << "vesvision: key '" << name << "' at t = " << number_text(engine().time())
+  log_ << "vesvision: key '" << name << "' at t = " << significant_digits_text(engine().time(), 17)
        << " s: " << b->description
        << " (recorded; a bodies-engine model has no flight algorithm to read it)\n";
   return true;
@@ -291,7 +286,8 @@ bool ModelRunner::handle_key(const std::string& key) {
 
 void ModelRunner::interrupt_async() {
   // As lua.c does: a hook is the one thing that may be set from a signal handler.
-  if (g_active_lua) lua_sethook(g_active_lua, stop_hook, LUA_MASKCALL | LUA_MASKRET | LUA_MASKCOUNT, 1);
+  if (g_active_lua)
+    lua_sethook(g_active_lua, stop_hook, LUA_MASKCALL | LUA_MASKRET | LUA_MASKCOUNT, 1);
 }
 
 void ModelRunner::step() {

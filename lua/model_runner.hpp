@@ -29,6 +29,7 @@ struct BodyOutputOptions {
   std::vector<std::string> output_bodies;   // global names or ids; empty = all
   std::vector<std::string> output_forces;   // global names (tension columns)
   std::optional<double> output_interval_s;  // default: the model's dt
+  int flush_every = 1;                      // records between flushes
   std::optional<io::TimeSeriesResume> resume;  // continue the files of a checkpointed run
 };
 

@@ -52,6 +52,10 @@ bool applies_to_bodies(io::EventKind k) {
 
 BodiesSimulation::BodiesSimulation(const io::Options& options, const io::StateFileReader* restore)
     : o_(options.values()), model_path_(o_.model) {
+  for (const io::OptionSpec& spec : io::option_registry())
+    if (!spec.applies_to_bodies && !options.is_default(spec.name))
+      std::cerr << "sim_node: warning: option " << spec.name << " (" << options.origin(spec.name)
+                << ") describes the string engine's rig; the Lua model ignores it\n";
   runner_ = std::make_unique<lua::ModelRunner>(std::cerr);
   // vesGetSolarWind samples the sim_node solar wind (realsw defaults to false for Lua models).
   SolarWindOptions sw;
@@ -78,8 +82,8 @@ BodiesSimulation::BodiesSimulation(const io::Options& options, const io::StateFi
   } else if (!o_.restore.empty()) {
     // A vesDumpState file (not a run checkpoint): the model continues from that state.
     runner_->restore_state(o_.restore);
-    std::cout << "sim_node: restored the model state of " << o_.restore << " at t = "
-              << runner_->engine().time() << " s\n";
+    std::cout << "sim_node: restored the model state of " << o_.restore
+              << " at t = " << runner_->engine().time() << " s\n";
   }
   // tmax: the script's unless given (the seed's scripts set none: then the run goes on until
   // a signal or a stop event).
@@ -90,9 +94,8 @@ BodiesSimulation::BodiesSimulation(const io::Options& options, const io::StateFi
   }
 
   // The event script and the `key` option; events that act on a Table 2 rig are refused.
-  script_ = io::with_events(
-      io::load_event_script(o_.eventfile, !options.is_default("eventfile")),
-      io::parse_key_option(o_.key));
+  script_ = io::with_events(io::load_event_script(o_.eventfile, !options.is_default("eventfile")),
+                            io::parse_key_option(o_.key));
   for (const io::Event& e : script_.events())
     if (!applies_to_bodies(e.kind))
       throw io::EventScriptError(e.file, e.line,
@@ -107,6 +110,7 @@ BodiesSimulation::BodiesSimulation(const io::Options& options, const io::StateFi
     if (!options.is_default("output_format")) bo.output_format = o_.output_format;
     bo.output_bodies = split_list(o_.output_bodies);
     bo.output_forces = split_list(o_.output_forces);
+    bo.flush_every = o_.output_flush_every;
     if (!options.is_default("dt_output")) bo.output_interval_s = o_.dt_output;
     if (restore) {
       const std::vector<std::int64_t> at = restore->get_int64s("sim.output_int", {3});
@@ -311,8 +315,7 @@ void BodiesSimulation::save_checkpoint(io::StateFileWriter& w) {
   w.put_int64s("sim.output_int",
                {static_cast<std::int64_t>(out.records), static_cast<std::int64_t>(out.csv_bytes),
                 static_cast<std::int64_t>(out.csv_fnv1a64)});
-  w.put_doubles("sim.output_real",
-                {out.last_time_s, output_ ? output_->next_time_s : 0.0});
+  w.put_doubles("sim.output_real", {out.last_time_s, output_ ? output_->next_time_s : 0.0});
   const io::UserRequestState& u = runner_->user_requests();
   w.put_int64s("sim.ints", {record_pending_ ? 1 : 0, u.damping_mode ? 1 : 0, u.turning_mode,
                             u.inclined_thrust_maximisation ? 1 : 0, u.tether0_cut ? 1 : 0,
@@ -324,9 +327,9 @@ void BodiesSimulation::save_checkpoint(io::StateFileWriter& w) {
 void BodiesSimulation::restore_checkpoint(const io::StateFileReader& r) {
   const std::vector<std::int64_t> ints = r.get_int64s("sim.ints", {7});
   if (static_cast<std::uint64_t>(ints[6]) != script_.fingerprint())
-    throw io::StateFileError(io::StateFileError::Kind::kSignatureMismatch,
-                             "checkpoint '" + r.path() +
-                                 "' was run with other events (eventfile, key) than now");
+    throw io::StateFileError(
+        io::StateFileError::Kind::kSignatureMismatch,
+        "checkpoint '" + r.path() + "' was run with other events (eventfile, key) than now");
   record_pending_ = ints[0] != 0 && output_;
   io::UserRequestState& u = runner_->mutable_user_requests();
   u.damping_mode = ints[1] != 0;
@@ -354,8 +357,8 @@ void BodiesSimulation::print_summary(std::ostream& out) const {
   out << "summary at t = " << exact_number_text(eng.time()) << " s after " << eng.steps_done()
       << " steps of the bodies engine\n";
   const Vec3 dv = eng.delta_v();
-  out << "  delta-v        " << dv.norm() << " m/s  (" << dv.x() << ", " << dv.y() << ", "
-      << dv.z() << ")\n";
+  out << "  delta-v        " << dv.norm() << " m/s  (" << dv.x() << ", " << dv.y() << ", " << dv.z()
+      << ")\n";
   if (output_)
     out << "  records        " << output_->writer->records_written() << " in "
         << output_->writer->csv_path()

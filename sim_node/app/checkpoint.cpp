@@ -41,10 +41,10 @@ CheckpointRunPart read_run_part(const io::StateFileReader& r) {
                                  "vesDumpState file? use it with the model's vesRestoreState)");
   const std::int64_t version = r.get_int64_attribute("checkpoint_version");
   if (version > kCheckpointVersion)
-    throw io::StateFileError(Kind::kNotAStateFile,
-                             "checkpoint '" + r.path() + "' has version " +
-                                 std::to_string(version) + "; this sim_node reads up to " +
-                                 std::to_string(kCheckpointVersion));
+    throw io::StateFileError(Kind::kNotAStateFile, "checkpoint '" + r.path() + "' has version " +
+                                                       std::to_string(version) +
+                                                       "; this sim_node reads up to " +
+                                                       std::to_string(kCheckpointVersion));
   CheckpointRunPart run;
   run.engine = r.get_string_attribute("engine");
   run.tick = static_cast<std::uint64_t>(r.get_int64s("run.tick", {1})[0]);
@@ -66,13 +66,29 @@ std::string options_text(const io::Options& options) {
 }
 
 bool option_may_change_on_restore(const std::string& name) {
-  static const std::set<std::string> kMayChange = {
-      "tmax",          "progress",          "threads",       "pacing",
-      "speed",         "scene_rate",        "publish_scene", "domain_id",
-      "partition",     "dds_profile",       "qos_file",      "flight_timeout",
-      "flight_wait_first", "lockstep_poll", "flight_lost_policy", "checkpoint_every",
-      "checkpoint_keep", "restore",         "config",        "omni_dir",
-      "output_flush_every", "record_frames", "fog"};
+  static const std::set<std::string> kMayChange = {"tmax",
+                                                   "progress",
+                                                   "threads",
+                                                   "pacing",
+                                                   "speed",
+                                                   "scene_rate",
+                                                   "publish_scene",
+                                                   "domain_id",
+                                                   "partition",
+                                                   "dds_profile",
+                                                   "qos_file",
+                                                   "flight_timeout",
+                                                   "flight_wait_first",
+                                                   "lockstep_poll",
+                                                   "flight_lost_policy",
+                                                   "checkpoint_every",
+                                                   "checkpoint_keep",
+                                                   "restore",
+                                                   "config",
+                                                   "omni_dir",
+                                                   "output_flush_every",
+                                                   "record_frames",
+                                                   "fog"};
   return kMayChange.count(name) > 0;
 }
 

@@ -26,8 +26,8 @@ struct CheckpointRunPart {
   double time_s = 0.0;
   double tick_origin_s = 0.0;
   double next_checkpoint_s = 0.0;
-  std::string options_text;  // "name=value\n" for every option (io::Options::value_text)
-  std::string flight_algorithm;            // "" without a flight algorithm
+  std::string options_text;      // "name=value\n" for every option (io::Options::value_text)
+  std::string flight_algorithm;  // "" without a flight algorithm
   std::vector<std::uint8_t> flight_state;  // empty: none (or no state hook)
 };
 

@@ -56,8 +56,7 @@ int main(int argc, char** argv) {
     const std::string restore = options.get<std::string>("restore");
     if (!restore.empty()) {
       checkpoint = std::make_unique<io::StateFileReader>(restore);
-      if (checkpoint->has_attribute("checkpoint_format") ||
-          options.values().engine != "bodies") {
+      if (checkpoint->has_attribute("checkpoint_format") || options.values().engine != "bodies") {
         const CheckpointRunPart run = read_run_part(*checkpoint);
         adopt_checkpoint_options(options, run.options_text, restore);
         options.validate_combinations();

@@ -23,10 +23,10 @@
 namespace ves::app {
 namespace {
 
-std::atomic<int> g_signals{0};               // SIGINT/SIGTERM received so far
+std::atomic<int> g_signals{0};                  // SIGINT/SIGTERM received so far
 std::atomic<bool> g_first_signal_waits{false};  // lock-step: finish the tick for the checkpoint
-std::atomic<bool>* g_bridge_stop = nullptr;  // makes a blocking DDS wait return at once
-std::atomic<int> g_signal_number{0};         // the first signal's number
+std::atomic<bool>* g_bridge_stop = nullptr;     // makes a blocking DDS wait return at once
+std::atomic<int> g_signal_number{0};            // the first signal's number
 void (*g_interrupt_hook)() = nullptr;
 
 void handle_stop_signal(int signo) {

@@ -23,18 +23,18 @@ namespace ves::app {
 constexpr int kExitOk = 0;
 constexpr int kExitError = 1;
 constexpr int kExitUsage = 2;
-constexpr int kExitFlightLost = 3;  // lockstep with flight_lost_policy=stop
-constexpr int kExitBlowUp = 4;      // the bodies engine blew up (its last good state is dumped)
+constexpr int kExitFlightLost = 3;     // lockstep with flight_lost_policy=stop
+constexpr int kExitBlowUp = 4;         // the bodies engine blew up (its last good state is dumped)
 constexpr int kExitInterrupted = 128;  // + the signal number (SIGINT 130, SIGTERM 143)
 
 // Where a restored run continues (from the checkpoint's run part); absent for a fresh run.
 struct PacerResume {
-  std::uint64_t tick = 0;           // the first tick to run
-  double tick_origin_s = 0.0;       // t_k = tick_origin_s + k * tick [s]
-  double next_checkpoint_s = 0.0;   // [s]
+  std::uint64_t tick = 0;                  // the first tick to run
+  double tick_origin_s = 0.0;              // t_k = tick_origin_s + k * tick [s]
+  double next_checkpoint_s = 0.0;          // [s]
   std::vector<std::uint8_t> flight_state;  // the flight algorithm's state (empty: none)
-  std::string flight_algorithm;     // who wrote it
-  std::string from_path;            // the checkpoint file
+  std::string flight_algorithm;            // who wrote it
+  std::string from_path;                   // the checkpoint file
 };
 
 // Called from the SIGINT/SIGTERM handler (must be async-signal-safe), e.g. to interrupt a Lua

@@ -9,8 +9,8 @@
 #include "environment/solar_wind_epoch.hpp"
 #include "environment/string_rig_environment.hpp"
 #include "flight_commands.hpp"
-#include "string_rig_checkpoint.hpp"
 #include "physics/common/number_text.hpp"
+#include "string_rig_checkpoint.hpp"
 #include "vesflight.h"
 
 namespace ves::app {
@@ -83,8 +83,9 @@ StringSimulation::StringSimulation(const io::SimOptions& options, bool write_out
       make_planet_environment(options.gravitygradient, options.gravitygradient_alt));
 
   // A missing default event file is fine; a named one must exist (io/event_script).
-  script_ = io::with_events(io::load_event_script(options.eventfile, options.eventfile != "SDF.ves"),
-                            io::parse_key_option(options.key));
+  script_ =
+      io::with_events(io::load_event_script(options.eventfile, options.eventfile != "SDF.ves"),
+                      io::parse_key_option(options.key));
   script_.check_tether_indices(options.Nw);
 
   if (write_outputs) {
@@ -163,9 +164,9 @@ StringSimulation::StringSimulation(const io::SimOptions& options, bool write_out
 
 std::string StringSimulation::banner() const {
   const io::SimOptions& o = options_;
-  return "sim_node: string engine, " + std::to_string(o.Nw) + " tethers x " +
-         std::to_string(o.Np) + " points, L0init " + exact_number_text(o.L0init) + " m, pacing " +
-         o.pacing + ", tmax " + (o.tmax < 0 ? std::string("infinite") : exact_number_text(o.tmax) + " s") +
+  return "sim_node: string engine, " + std::to_string(o.Nw) + " tethers x " + std::to_string(o.Np) +
+         " points, L0init " + exact_number_text(o.L0init) + " m, pacing " + o.pacing + ", tmax " +
+         (o.tmax < 0 ? std::string("infinite") : exact_number_text(o.tmax) + " s") +
          "\nsim_node: solar wind: " + wind_->description() + "\n";
 }
 
@@ -202,13 +203,14 @@ void StringSimulation::restore_checkpoint(const io::StateFileReader& r) {
   const std::string wind = r.get_string("sim.solar_wind");
   if (wind != wind_->description())
     throw io::StateFileError(Kind::kSignatureMismatch,
-                             "checkpoint '" + r.path() + "' was run with the solar wind \"" +
-                                 wind + "\", this run has \"" + wind_->description() + "\"");
+                             "checkpoint '" + r.path() + "' was run with the solar wind \"" + wind +
+                                 "\", this run has \"" + wind_->description() + "\"");
   const std::vector<std::int64_t> ints = r.get_int64s("sim.ints", {9});
   if (static_cast<std::uint64_t>(ints[8]) != script_.fingerprint())
-    throw io::StateFileError(Kind::kSignatureMismatch,
-                             "checkpoint '" + r.path() + "' was run with another event script "
-                             "than '" + options_.eventfile + "' holds now");
+    throw io::StateFileError(Kind::kSignatureMismatch, "checkpoint '" + r.path() +
+                                                           "' was run with another event script "
+                                                           "than '" +
+                                                           options_.eventfile + "' holds now");
   StringRigState state = rig_->state();
   get_rig_state(r, state);
   rig_->restore_state(state);
@@ -237,7 +239,6 @@ void StringSimulation::restore_checkpoint(const io::StateFileReader& r) {
   for (std::size_t i = 0; i + 2 < history.size(); i += 3)
     thrust_history_.push_back({history[i], history[i + 1], history[i + 2]});
 }
-
 
 double StringSimulation::noisy(double value, double rel) {
   if (options_.sensor_noise <= 0.0 || !std::isfinite(value)) return value;

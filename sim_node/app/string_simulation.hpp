@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "environment/solar_wind.hpp"
+#include "event_log.hpp"
 #include "flight_commands.hpp"
 #include "io/event_script.hpp"
 #include "io/key_bindings.hpp"
@@ -23,7 +24,6 @@
 #include "io/timeseries_writer.hpp"
 #include "messages.hpp"
 #include "physics/string/string_rig.hpp"
-#include "event_log.hpp"
 #include "sim_engine.hpp"
 
 namespace ves::app {

@@ -448,6 +448,49 @@ std::vector<OptionSpec> build_registry() {
                         run);
   key.repeatable = true;
   r.push_back(key);
+  // The options a Lua model run uses (solar wind for vesGetSolarWind, time, output, pacing,
+  // DDS, events, checkpoints); the rest describe the string engine's rig.
+  for (const char* name : {"SWangle",
+                           "record_frames",
+                           "fog",
+                           "config",
+                           "eventfile",
+                           "tmax",
+                           "realsw",
+                           "yyyymmdd",
+                           "hhmm",
+                           "nSW",
+                           "vSW",
+                           "r_AU",
+                           "omni_dir",
+                           "fill_missing_years",
+                           "dt_output",
+                           "output",
+                           "output_format",
+                           "output_flush_every",
+                           "progress",
+                           "engine",
+                           "model",
+                           "pacing",
+                           "scene_rate",
+                           "publish_scene",
+                           "partition",
+                           "dds_profile",
+                           "qos_file",
+                           "speed",
+                           "domain_id",
+                           "seed",
+                           "threads",
+                           "checkpoint_every",
+                           "checkpoint_keep",
+                           "restore",
+                           "output_bodies",
+                           "output_forces",
+                           "dump",
+                           "blowup_dump",
+                           "key"})
+    for (OptionSpec& spec : r)
+      if (spec.name == name) spec.applies_to_bodies = true;
   return r;
 }
 

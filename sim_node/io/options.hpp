@@ -115,6 +115,9 @@ struct OptionSpec {
   // Repeatable on the command line: each occurrence adds to the list ("a,b"), instead of
   // replacing the value.
   bool repeatable = false;
+  // Means something to a bodies-engine Lua model too (else only to the string engine's rig;
+  // a Lua run given it says that it is ignored).
+  bool applies_to_bodies = false;
   OptionType type() const;
 };
 

@@ -187,7 +187,10 @@ void StateFileWriter::put_doubles(const std::string& name, const double* values,
   std::size_t count = 1;
   for (std::size_t n : shape) count *= n;
   const int var = define_array(name, NC_DOUBLE, shape, count);
-  if (count > 0) pending_.push_back({var, NC_DOUBLE, name, std::string(reinterpret_cast<const char*>(values), count * sizeof(double))});
+  if (count > 0)
+    pending_.push_back(
+        {var, NC_DOUBLE, name,
+         std::string(reinterpret_cast<const char*>(values), count * sizeof(double))});
   hash_content(name, NC_DOUBLE, shape.empty() ? std::vector<std::size_t>{count} : shape, values,
                count * sizeof(double));
 }
@@ -212,9 +215,9 @@ void StateFileWriter::put_int64s(const std::string& name, const std::vector<std:
   const int var = define_array(name, NC_INT64, shape, values.size());
   std::vector<long long> bits(values.begin(), values.end());
   if (!values.empty())
-    pending_.push_back({var, NC_INT64, name,
-                        std::string(reinterpret_cast<const char*>(bits.data()),
-                                    bits.size() * sizeof(long long))});
+    pending_.push_back(
+        {var, NC_INT64, name,
+         std::string(reinterpret_cast<const char*>(bits.data()), bits.size() * sizeof(long long))});
   hash_content(name, NC_INT64, shape.empty() ? std::vector<std::size_t>{values.size()} : shape,
                bits.data(), bits.size() * sizeof(long long));
 }
@@ -279,9 +282,9 @@ void StateFileWriter::commit() {
                 "nc_put_var_double(" + d.name + ")");
           break;
         case NC_INT64:
-          check(nc_put_var_longlong(ncid_, d.var,
-                                    reinterpret_cast<const long long*>(d.bytes.data())),
-                "nc_put_var_longlong(" + d.name + ")");
+          check(
+              nc_put_var_longlong(ncid_, d.var, reinterpret_cast<const long long*>(d.bytes.data())),
+              "nc_put_var_longlong(" + d.name + ")");
           break;
         case NC_UBYTE:
           check(nc_put_var_uchar(ncid_, d.var,
@@ -402,7 +405,8 @@ void StateFileReader::verify_content_hash() const {
       h = hash_variable(h, name, NC_DOUBLE, dims, v.data(), count * sizeof(double));
     } else if (type == NC_INT64) {
       std::vector<long long> v(count);
-      if (count) check(nc_get_var_longlong(ncid_, var, v.data()), "nc_get_var_longlong(" + name + ")");
+      if (count)
+        check(nc_get_var_longlong(ncid_, var, v.data()), "nc_get_var_longlong(" + name + ")");
       h = hash_variable(h, name, NC_INT64, dims, v.data(), count * sizeof(long long));
     } else if (type == NC_UBYTE) {
       std::vector<unsigned char> v(count);

@@ -263,8 +263,7 @@ void TimeSeriesWriter::resume_netcdf(const TimeSeriesResume& at) {
   const std::string path = netcdf_path();
   const std::string part = path + ".resume";
   int old_id = -1;
-  check_netcdf(nc_open(path.c_str(), NC_NOWRITE, &old_id), "nc_open (continuing the output)",
-               path);
+  check_netcdf(nc_open(path.c_str(), NC_NOWRITE, &old_id), "nc_open (continuing the output)", path);
   try {
     std::size_t stored = 0;
     int time_dim = -1, old_time = -1;

@@ -129,9 +129,9 @@ endforeach()
 
 # Every DDS test has its own domain id (ctest -j runs them side by side): a scenario added to
 # a list above must not run into the next block. (tests/viewer_node uses 211..219.)
-# Checkpoint/restart of whole runs (checkpoint_system.sh); domain ids 210..215.
+# Checkpoint/restart of whole runs (checkpoint_system.sh); domain ids 210..216.
 set(ves_checkpoint_domain 210)
-foreach(scenario string lua omni lockstep errors config)
+foreach(scenario string lua omni lockstep signal errors config)
   add_test(NAME system_checkpoint_${scenario}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_system.sh ${scenario}
                    $<TARGET_FILE:sim_node> $<TARGET_FILE:flight_node> ${ves_checkpoint_domain}

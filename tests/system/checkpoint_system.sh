@@ -10,6 +10,7 @@
 #   omni       real OMNI wind of January 2020 with gap filling (skipped without the data)
 #   lockstep   flight_node in lock-step: checkpointed, both processes killed, restored with a
 #              new flight_node whose algorithm restores its state: equal to the in-process run
+#   signal     SIGTERM writes a checkpoint at the tick in progress (exit 143); restored: equal
 #   errors     corrupted, truncated and foreign checkpoints and a changed option: clear errors
 #   config     a Lua model chosen by `model = FILE` in a configuration file, an event script and
 #              the key option on it; restored from a checkpoint
@@ -111,10 +112,36 @@ case "$scenario" in
     cmp free.csv part.csv || fail "lock-step across a restore differs from the in-process run"
     cmp free.events.csv part.events.csv || fail "events differ from the in-process run"
     ;;
+  signal)
+    common=(--realsw=false --Nw 12 --tmax 7200 --algorithm spin_control --eventfile= --progress 0
+            --sensor_noise 0.02)
+    "$sim" "${common[@]}" --output full >full.log 2>&1 || fail "uninterrupted run failed"
+    "$sim" "${common[@]}" --output part --checkpoint_every 1e9 --progress 0.2 >part.log 2>&1 &
+    pid=$!
+    pids+=("$pid")
+    for _ in $(seq 1 300); do
+      [ -s part.csv ] && [ "$(wc -l <part.csv)" -gt 100 ] && break
+      sleep 0.05
+    done
+    kill -TERM "$pid"
+    wait "$pid"
+    rc=$?
+    [ "$rc" = 143 ] || fail "exit status $rc after SIGTERM, expected 143"
+    grep -q "checkpoint at t = " part.log || fail "no checkpoint was written on SIGTERM"
+    grep -q "checkpoint at t = 7200 s" part.log && fail "the run ended before the signal"
+    restore part rest.log
+    same_outputs full part
+    ;;
   errors)
     common=(--realsw=false --Nw 6 --Np 10 --tmax 600 --eventfile= --progress 0)
-    "$sim" "${common[@]}" --output run --checkpoint_every 300 >run.log 2>&1 || fail "run failed"
-    cp run.checkpoint.nc good.nc
+    "$sim" "${common[@]}" --output run --checkpoint_every 100 --checkpoint_keep 3 >run.log 2>&1 ||
+      fail "run failed"
+    # checkpoint_keep 3: the newest (600 s, the end) and the two before it, no more.
+    [ -f run.checkpoint.nc ] && [ -f run.checkpoint.1.nc ] && [ -f run.checkpoint.2.nc ] ||
+      fail "checkpoint_keep 3 did not keep three files"
+    [ -f run.checkpoint.3.nc ] && fail "checkpoint_keep 3 kept a fourth file"
+    ls ./*.part 2>/dev/null && fail "a temporary .part file was left behind"
+    cp run.checkpoint.2.nc good.nc  # t = 400 s
     expect_error() {  # WHAT PATTERN ARGS...
       local what=$1 pattern=$2
       shift 2
@@ -127,6 +154,9 @@ case "$scenario" in
     head -c 20000 good.nc >truncated.nc
     expect_error truncated "truncated.nc" --restore truncated.nc
     # One flipped byte inside the data: the content checksum refuses it.
+    model=$(cd "$(dirname "$0")" && pwd)/lua_keys_model.lua
+    "$sim" --model "$model" --tmax 1 --dump lua_dump.nc --progress 0 >lua.log 2>&1 ||
+      fail "Lua dump run failed"
     cp good.nc flipped.nc
     size=$(stat -c %s flipped.nc)
     python3 - flipped.nc "$size" <<'EOF' || fail "could not corrupt the file"
@@ -145,6 +175,8 @@ EOF
     expect_error "changed option" "Np = 12 (command line), the checkpointed run had 10" \
       --restore good.nc --Np 12
     expect_error "not a checkpoint" "run.csv" --restore run.csv
+    # A Lua model's vesDumpState file is no run checkpoint of the string engine.
+    expect_error "Lua dump" "not a run checkpoint" --restore lua_dump.nc
     # A change that is allowed: a longer tmax continues the run.
     "$sim" --restore good.nc --tmax 900 --progress 0 >long.log 2>&1 || fail "tmax change refused"
     grep -q "summary at t = 900 s" long.log || fail "the restored run did not go on to tmax 900"
@@ -166,6 +198,10 @@ EOF
     grep -q "summary at t = 2[45]" conf.log || fail "the stop event did not end the run at 25 s"
     [ "$(grep -c ',key_handled,x,' lrun.events.csv)" = 2 ] ||
       fail "the script's key and the key option's key were not both handled"
+    # A rig option given to a Lua model run is said to be ignored.
+    "$sim" --config run.conf --Np 12 --tmax 1 --output ign >ign.log 2>&1 || fail "Np refused"
+    grep -q "option Np (command line) describes the string engine's rig" ign.log ||
+      fail "no warning that Np does not apply to a Lua model"
     # A string-engine-only event is refused with its file and line.
     printf 't=5 cut_tether 0\n' >cut.ves
     "$sim" --config run.conf --eventfile cut.ves >cut.log 2>&1 && fail "cut_tether accepted"
