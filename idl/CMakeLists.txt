@@ -5,7 +5,10 @@
 #   ves_dds       participant/reader/writer helpers, SimBridge (sim side), FlightBridge
 
 add_library(ves_messages INTERFACE)
-target_include_directories(ves_messages INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+# sim_node: for physics/common/command_code.hpp only (the Table 2 return codes; a header without
+# dependencies, so flight_node still builds without any physics).
+target_include_directories(ves_messages INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}
+                                                  ${PROJECT_SOURCE_DIR}/sim_node)
 
 # --- generated type support ------------------------------------------------------------------
 set(VES_IDL_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)

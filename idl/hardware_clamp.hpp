@@ -9,29 +9,28 @@
 #include <cmath>
 
 #include "messages.hpp"
+#include "physics/common/command_code.hpp"
 
 namespace ves {
 
-// Return codes of the clamping functions (the C API returns the same numbers).
-constexpr int kClampOk = 0;        // accepted unchanged
-constexpr int kClampTooLarge = 1;  // set_resistance: too large; others: out of range
-constexpr int kClampTooSmall = 2;  // set_resistance only: too small
-constexpr int kClampInvalid = -1;  // NaN or infinite input: nothing is set
+// Return codes: command_code (the C API's numbers): kOk accepted unchanged; kClamped too large
+// (set_resistance) or out of range (the others); kTooSmall too small (set_resistance only);
+// kInvalid NaN or infinite input, nothing is set.
 
 struct GunSetting {
-  int code = kClampOk;   // kClampOk, kClampTooLarge (any value changed) or kClampInvalid
-  double current_A = 0;  // [A] the current actually set
-  double voltage_V = 0;  // [V] the voltage actually set
+  int code = command_code::kOk;  // kOk, kClamped (any value changed) or kInvalid
+  double current_A = 0;          // [A] the current actually set
+  double voltage_V = 0;          // [V] the voltage actually set
 };
 
 // Electron gun (seed Table 1 limits): 0 <= V <= gun_maxvoltage, then
 // 0 <= I <= min(gun_maxcurrent, gun_perveance V^(3/2), gun_maxpower / V).
 // The voltage has priority (it sets the tether potential, hence the thrust); the current is
-// reduced to the closest value allowed at that voltage. Inputs NaN/inf: kClampInvalid.
+// reduced to the closest value allowed at that voltage. Inputs NaN/inf: command_code::kInvalid.
 inline GunSetting clamp_gun(const HardwareLimitsData& limits, double current_A, double voltage_V) {
   GunSetting out;
   if (!std::isfinite(current_A) || !std::isfinite(voltage_V)) {
-    out.code = kClampInvalid;
+    out.code = command_code::kInvalid;
     return out;
   }
   out.voltage_V = std::clamp(voltage_V, 0.0, limits.gun_maxvoltage_V);
@@ -42,29 +41,30 @@ inline GunSetting clamp_gun(const HardwareLimitsData& limits, double current_A, 
   if (out.voltage_V > 0)
     max_current_A = std::min(max_current_A, limits.gun_maxpower_W / out.voltage_V);
   out.current_A = std::clamp(current_A, 0.0, std::max(0.0, max_current_A));
-  out.code = (out.current_A != current_A || out.voltage_V != voltage_V) ? kClampTooLarge : kClampOk;
+  out.code = (out.current_A != current_A || out.voltage_V != voltage_V) ? command_code::kClamped
+                                                                        : command_code::kOk;
   return out;
 }
 
 struct ClampedValue {
-  int code = kClampOk;
+  int code = command_code::kOk;
   double value = 0;
 };
 
 // Potentiometer: 0 <= R <= max_resistance [Ohm]. 1 if too large, 2 if too small (Table 2).
 inline ClampedValue clamp_resistance(const HardwareLimitsData& limits, double resistance_Ohm) {
-  if (!std::isfinite(resistance_Ohm)) return {kClampInvalid, 0};
+  if (!std::isfinite(resistance_Ohm)) return {command_code::kInvalid, 0};
   if (resistance_Ohm > limits.max_resistance_Ohm)
-    return {kClampTooLarge, limits.max_resistance_Ohm};
-  if (resistance_Ohm < 0) return {kClampTooSmall, 0};
-  return {kClampOk, resistance_Ohm};
+    return {command_code::kClamped, limits.max_resistance_Ohm};
+  if (resistance_Ohm < 0) return {command_code::kTooSmall, 0};
+  return {command_code::kOk, resistance_Ohm};
 }
 
 // Reel outlet speed: reel_minspeed <= v <= reel_maxspeed [m/s]; 1 if clamped.
 inline ClampedValue clamp_reel_speed(const HardwareLimitsData& limits, double speed_m_s) {
-  if (!std::isfinite(speed_m_s)) return {kClampInvalid, 0};
+  if (!std::isfinite(speed_m_s)) return {command_code::kInvalid, 0};
   const double v = std::clamp(speed_m_s, limits.reel_minspeed_m_s, limits.reel_maxspeed_m_s);
-  return {v != speed_m_s ? kClampTooLarge : kClampOk, v};
+  return {v != speed_m_s ? command_code::kClamped : command_code::kOk, v};
 }
 
 }  // namespace ves

@@ -7,7 +7,22 @@
 
 #include "flight_runner.hpp"
 #include "hardware_clamp.hpp"
+#include "physics/common/command_code.hpp"
 #include "vesflight.h"
+
+// vesflight.h (plain C99) spells the sim's command codes as macros: they must be the same
+// numbers, so the codes the clamps and the sim return pass through the API unchanged.
+static_assert(VES_OK == ves::command_code::kOk, "vesflight.h VES_OK != command_code::kOk");
+static_assert(VES_CLAMPED == ves::command_code::kClamped,
+              "vesflight.h VES_CLAMPED != command_code::kClamped");
+static_assert(VES_TOO_SMALL == ves::command_code::kTooSmall,
+              "vesflight.h VES_TOO_SMALL != command_code::kTooSmall");
+static_assert(VES_EINVAL == ves::command_code::kInvalid,
+              "vesflight.h VES_EINVAL != command_code::kInvalid");
+static_assert(VES_EINDEX == ves::command_code::kBadIndex,
+              "vesflight.h VES_EINDEX != command_code::kBadIndex");
+static_assert(VES_EUNAVAIL == ves::command_code::kUnavailable,
+              "vesflight.h VES_EUNAVAIL != command_code::kUnavailable");
 
 namespace ves::flight {
 
@@ -93,7 +108,7 @@ int reel_speed_command(CommandKind kind, int w, double v, double t, bool availab
   // Sent as requested; the code tells the caller whether the sim will use a limit instead.
   const ClampedValue clamped = clamp_reel_speed(*t_context->limits, v);
   append(kind, w, v, t);
-  return clamped.code == kClampOk ? VES_OK : VES_CLAMPED;
+  return clamped.code;  // VES_OK or VES_CLAMPED (v is finite here)
 }
 
 int length_command(CommandKind kind, int w, double dL, double t, bool available) {
@@ -199,14 +214,14 @@ int set_gun_CV(double* I, double* V) {
   if (t_context == nullptr) return VES_EUNAVAIL;
   if (I == nullptr || V == nullptr) return VES_EINVAL;
   const GunSetting set = clamp_gun(*t_context->limits, *I, *V);
-  if (set.code == kClampInvalid) return VES_EINVAL;
+  if (set.code == VES_EINVAL) return VES_EINVAL;
   ActuatorsData& a = *t_context->actuators;
   a.gun_set = true;  // the last call of the tick wins
   a.gun_current_A = set.current_A;
   a.gun_voltage_V = set.voltage_V;
   *I = set.current_A;
   *V = set.voltage_V;
-  return set.code == kClampOk ? VES_OK : VES_CLAMPED;
+  return set.code;  // VES_OK or VES_CLAMPED
 }
 
 int set_resistance(int w, double* R) {
@@ -214,10 +229,10 @@ int set_resistance(int w, double* R) {
   if (check != VES_OK) return check;
   if (R == nullptr) return VES_EINVAL;
   const ClampedValue set = clamp_resistance(*t_context->limits, *R);
-  if (set.code == kClampInvalid) return VES_EINVAL;
+  if (set.code == VES_EINVAL) return VES_EINVAL;
   append(CommandKind::kResistance, w, set.value);
   *R = set.value;
-  return set.code;  // kClampOk 0, kClampTooLarge 1, kClampTooSmall 2 == Table 2
+  return set.code;  // VES_OK, VES_CLAMPED or VES_TOO_SMALL
 }
 
 int set_reel_speed(int w, double v, double t) {

@@ -56,9 +56,9 @@ std::string number_text(double x) {
 static RigAnswer combine(int rig_code, int sim_code, std::string note) {
   RigAnswer out;
   out.code = rig_code;
-  if (rig_code < 0 || sim_code == kReelOk) return out;  // a rejection: nothing was set
-  out.rig_clamped = rig_code != kReelOk;
-  if (rig_code == kReelOk) out.code = sim_code;
+  if (rig_code < 0 || sim_code == command_code::kOk) return out;  // a rejection: nothing was set
+  out.rig_clamped = rig_code != command_code::kOk;
+  if (rig_code == command_code::kOk) out.code = sim_code;
   out.sim_note = std::move(note);
   return out;
 }
@@ -67,7 +67,7 @@ static RigAnswer combine(int rig_code, int sim_code, std::string note) {
 // and non-positive values go to the rig unchanged (it rejects / reels as fast as it can).
 static double bounded_duration(double t_s, int& sim_code, std::string& note) {
   if (!(std::isfinite(t_s) && t_s > kMaxReelCommandDuration_s)) return t_s;
-  sim_code = kReelClampedHigh;
+  sim_code = command_code::kClamped;
   note = "duration t clamped to " + number_text(kMaxReelCommandDuration_s) + " s";
   return kMaxReelCommandDuration_s;
 }
@@ -81,7 +81,7 @@ static double bounded_length(const Reel* reel, double dL_m, int& sim_code, std::
   const double least_m = reel->limits().min_outlet_m - outlet_m;  // until full (<= 0)
   if (dL_m <= most_m && dL_m >= least_m) return dL_m;
   const bool out = dL_m > most_m;
-  sim_code = out ? kReelClampedHigh : kReelClampedLow;
+  sim_code = out ? command_code::kClamped : command_code::kTooSmall;
   const double bounded_m = out ? most_m : least_m;
   note = std::string(out ? "more than the reel holds" : "more than the reel takes in") +
          ", dL=" + number_text(bounded_m) + " m was used";
@@ -99,10 +99,10 @@ static const Reel* length_reel(const StringRig& rig, const CommandRecord& c, int
                                                               : nullptr;
 }
 
-// A force beyond its sanity bound is refused (kReelRejectedBadValue), nothing is set.
+// A force beyond its sanity bound is refused (command_code::kInvalid), nothing is set.
 static RigAnswer refused_force(const char* what, double bound, const char* unit) {
   RigAnswer out;
-  out.code = kReelRejectedBadValue;
+  out.code = command_code::kInvalid;
   out.sim_note = std::string(what) + " above " + number_text(bound) + " " + unit +
                  " (a sim sanity bound, no hardware value), nothing was set";
   return out;
@@ -111,7 +111,7 @@ static RigAnswer refused_force(const char* what, double bound, const char* unit)
 // Applies one command record to the rig. Any kind number, tether index or value is answered
 // with a code; nothing here throws.
 RigAnswer apply_to_rig(StringRig& rig, int nw, std::string& message, const CommandRecord& c) {
-  int sim_code = kReelOk;
+  int sim_code = command_code::kOk;
   std::string note;
   switch (c.kind) {
     case CommandKind::kReelSpeed:
@@ -127,10 +127,10 @@ RigAnswer apply_to_rig(StringRig& rig, int nw, std::string& message, const Comma
     case CommandKind::kChangeTetherLength:
     case CommandKind::kChangeExtratetherLength: {
       const double t_s = bounded_duration(c.arg1, sim_code, note);
-      int length_code = kReelOk;
+      int length_code = command_code::kOk;
       std::string length_note;
       const double dL_m = bounded_length(length_reel(rig, c, nw), c.arg0, length_code, length_note);
-      if (length_code != kReelOk) {  // the length clamp names its direction (code 1 or 2)
+      if (length_code != command_code::kOk) {  // the length clamp names its direction (code 1 or 2)
         sim_code = length_code;
         note = note.empty() ? length_note : length_note + "; " + note;
       }
@@ -141,45 +141,30 @@ RigAnswer apply_to_rig(StringRig& rig, int nw, std::string& message, const Comma
     }
     case CommandKind::kResistance: {
       double resistance_Ohm = c.arg0;  // the rig checks the index, then clamps (Table 2)
-      return combine(rig.set_resistance(c.tether, resistance_Ohm), kReelOk, "");
+      return combine(rig.set_resistance(c.tether, resistance_Ohm), command_code::kOk, "");
     }
     case CommandKind::kThrustScalar:
       if (std::isfinite(c.arg0) && std::fabs(c.arg0) > kMaxThrust_N && c.tether >= 0 &&
           c.tether < nw)
         return refused_force("|F|", kMaxThrust_N, "N");
-      return combine(rig.set_thrust_scalar(c.tether, c.arg0), kReelOk, "");
+      return combine(rig.set_thrust_scalar(c.tether, c.arg0), command_code::kOk, "");
     case CommandKind::kThrustVector: {
       const Vec3 F_N(c.arg0, c.arg1, c.arg2);
       if (F_N.allFinite() && !(F_N.norm() <= kMaxThrust_N) && c.tether >= 0 && c.tether < nw)
         return refused_force("|F|", kMaxThrust_N, "N");
-      return combine(rig.set_thrust_vector(c.tether, F_N), kReelOk, "");
+      return combine(rig.set_thrust_vector(c.tether, F_N), command_code::kOk, "");
     }
     case CommandKind::kAdditionalForce:
       if (std::isfinite(c.arg0) && std::fabs(c.arg0) > kMaxAdditionalForce_N_per_m)
         return refused_force("|dFds|", kMaxAdditionalForce_N_per_m, "N/m");
-      return combine(rig.set_additional_force(c.arg0), kReelOk, "");
+      return combine(rig.set_additional_force(c.arg0), command_code::kOk, "");
     case CommandKind::kWriteMessage:
       // A longer text (only a peer that bypasses the C API sends one) is cut, as the API does.
       message = c.text.substr(0, kMaxMessageBytes);
-      return combine(c.text.size() > kMaxMessageBytes ? kReelClampedHigh : kReelOk, kReelOk, "");
+      return combine(c.text.size() > kMaxMessageBytes ? command_code::kClamped : command_code::kOk,
+                     command_code::kOk, "");
   }
-  return combine(kReelRejectedBadValue, kReelOk, "");  // unknown kind: nothing is done
-}
-
-// The rig's code as the C API's (vesflight.h) number, which the events show: 0, 1 and 2 are the
-// same; a bad value is VES_EINVAL, a tether outside 0..Nw-1 VES_EINDEX, and a reel that cannot be
-// used (tether cut, no aux/extra tether at this Remote Unit) VES_EUNAVAIL.
-int api_code(int rig_code, const CommandRecord& c, int nw) {
-  switch (rig_code) {
-    case kReelRejectedBadValue:
-      return VES_EINVAL;
-    case kReelRejectedDetached:
-      return VES_EUNAVAIL;
-    case kReelRejectedBadIndex:
-      return c.tether < 0 || c.tether >= nw ? VES_EINDEX : VES_EUNAVAIL;
-    default:
-      return rig_code;
-  }
+  return combine(command_code::kInvalid, command_code::kOk, "");  // unknown kind: nothing is done
 }
 
 // "set_reel_speed(w=2, v=5 m/s, t=10 s)": the command as the flight algorithm called it.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "messages.hpp"
+#include "physics/common/command_code.hpp"
 #include "physics/string/string_rig.hpp"
 #include "vesflight.h"
 
@@ -22,19 +23,17 @@ inline constexpr double kMaxThrust_N = 1e3;               // per Remote Unit; la
 inline constexpr double kMaxAdditionalForce_N_per_m =
     1.0;  // set_additional_force; larger: rejected
 
-// The answer to one command: a code in the rig's numbers (ReelCommandResult: 0 ok, 1/2 clamped
-// high/low, -1 bad value, -2 tether cut, -3 no such tether or reel) and, where the sim itself
-// clamped or refused a value before the rig saw it, what it did.
+// The answer to one command: its command_code (the C API's VES_* number: 0 ok, 1/2 clamped
+// high/low, -1 bad value, -2 no such tether, -3 no such reel or tether cut) and, where the sim
+// itself clamped or refused a value before the rig saw it, what it did.
 struct RigAnswer {
-  int code = kReelOk;
+  int code = command_code::kOk;
   std::string sim_note;      // "" when only the rig answered
   bool rig_clamped = false;  // the rig clamped too (its meaning comes first in the event)
 };
 
 // Applies one command record to the rig (`message`: the write_message text it sets).
 RigAnswer apply_to_rig(StringRig& rig, int nw, std::string& message, const CommandRecord& c);
-// The rig's code as the C API's (vesflight.h) number.
-int api_code(int rig_code, const CommandRecord& c, int nw);
 // "set_reel_speed(w=2, v=5 m/s, t=10 s)": the command as the flight algorithm called it.
 std::string command_text(const CommandRecord& c);
 // What a non-zero C API code means for this command (the event text).

@@ -303,8 +303,7 @@ int StringSimulation::apply(const ActuatorsData& a) {
   if (a.gun_set) {
     // The rig clamps to the gun limits with the same rules as the C API (Table 2 codes).
     double current_A = a.gun_current_A, voltage_V = a.gun_voltage_V;
-    const int rig_code = rig_->set_gun_CV(current_A, voltage_V);
-    const int code = rig_code == kReelRejectedBadValue ? VES_EINVAL : rig_code;
+    const int code = rig_->set_gun_CV(current_A, voltage_V);
     clamped += code != VES_OK;
     if (flight_codes_.changed_to(flight_codes_.slot(FlightCodeMemory::kGunSlot, -1, true), code)) {
       const std::string what = "set_gun_CV(I=" + number_text(a.gun_current_A) +
@@ -317,7 +316,7 @@ int StringSimulation::apply(const ActuatorsData& a) {
   }
   for (const CommandRecord& c : a.commands) {
     const RigAnswer answer = apply_to_rig(*rig_, nw, message_, c);
-    const int code = api_code(answer.code, c, nw);
+    const int code = answer.code;
     clamped += code != VES_OK;
     const int kind_slot =
         known_kind(c.kind) ? static_cast<int>(c.kind) : FlightCodeMemory::kUnknownKindSlot;
@@ -429,15 +428,15 @@ void StringSimulation::apply_command_event(const io::Event& e) {
   }
   // The same clamping path as a flight algorithm's commands (apply()), but a scripted command
   // always gets its own event below instead of the once-per-change flight events.
-  int code = kReelOk;
+  int code = command_code::kOk;
   if (gun) {
     double current_A = e.value[0], voltage_V = e.value[1];
     code = rig_->set_gun_CV(current_A, voltage_V);
   } else {
     code = apply_to_rig(*rig_, options_.Nw, message_, c).code;
   }
-  clamped_commands_ += code != kReelOk;
-  if (code != kReelOk)
+  clamped_commands_ += code != command_code::kOk;
+  if (code != command_code::kOk)
     record_event("clamped", e.command_text() + ": clamped or rejected by the hardware limits",
                  e.where());
 }

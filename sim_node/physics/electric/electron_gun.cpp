@@ -45,7 +45,8 @@ int clamp_gun_command(const ElectronGunLimits& l, double* current_A, double* vol
   validate_gun_limits(l);
   const double v = std::clamp(*voltage_V, 0.0, l.max_voltage_V);
   const double i = std::clamp(*current_A, 0.0, gun_max_current_A(l, v));
-  const int code = (v != *voltage_V || i != *current_A) ? 1 : 0;
+  const int code =
+      (v != *voltage_V || i != *current_A) ? command_code::kClamped : command_code::kOk;
   *voltage_V = v;
   *current_A = i;
   return code;
@@ -73,13 +74,13 @@ int clamp_resistance(double max_resistance_Ohm, double* resistance_Ohm) {
   }
   if (*resistance_Ohm > max_resistance_Ohm) {
     *resistance_Ohm = max_resistance_Ohm;
-    return 1;
+    return command_code::kClamped;
   }
   if (*resistance_Ohm < 0.0) {
     *resistance_Ohm = 0.0;
-    return 2;
+    return command_code::kTooSmall;
   }
-  return 0;
+  return command_code::kOk;
 }
 
 }  // namespace ves

@@ -17,6 +17,8 @@
 // clamp((V - V_sc) e / dE, 0, 1), so an equilibrium has V_sc <= V_gun.
 #pragma once
 
+#include "physics/common/command_code.hpp"
+
 namespace ves {
 
 struct ElectronGunLimits {
@@ -35,7 +37,8 @@ void validate_gun_limits(const ElectronGunLimits& limits);
 double gun_max_current_A(const ElectronGunLimits& limits, double voltage_V);
 
 // Moves (current_A, voltage_V) to the closest allowed command (see above) in place.
-// Returns 0 if the command was allowed as given, 1 if it was changed (Table 2 set_gun_CV).
+// Returns command_code::kOk (0) if the command was allowed as given, kClamped (1) if it was
+// changed (Table 2 set_gun_CV).
 // Throws std::invalid_argument for NaN or infinite input.
 int clamp_gun_command(const ElectronGunLimits& limits, double* current_A, double* voltage_V);
 
@@ -47,7 +50,8 @@ double gun_escape_fraction(const ElectronGunLimits& limits, double gun_voltage_V
                            double spacecraft_potential_V);
 
 // Table 2 set_resistance: clamps resistance_Ohm into [0, max_resistance_Ohm] in place and
-// returns 0 if unchanged, 1 if it was too large, 2 if it was too small. Throws for NaN.
+// returns command_code::kOk (0) if unchanged, kClamped (1) if it was too large, kTooSmall (2)
+// if it was too small. Throws for NaN.
 int clamp_resistance(double max_resistance_Ohm, double* resistance_Ohm);
 
 }  // namespace ves

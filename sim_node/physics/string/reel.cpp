@@ -25,16 +25,16 @@ void Reel::add_phase(double acc, double end_s, double end_speed) {
 
 int Reel::set_speed(double now_s, double speed_m_per_s, double duration_s) {
   if (!std::isfinite(speed_m_per_s) || std::isnan(duration_s) || std::isinf(duration_s))
-    return kReelRejectedBadValue;
-  if (state_.status == ReelStatus::kDetached) return kReelRejectedDetached;
-  int result = kReelOk;
+    return command_code::kInvalid;
+  if (state_.status == ReelStatus::kDetached) return command_code::kUnavailable;
+  int result = command_code::kOk;
   double v = speed_m_per_s;
   if (v > limits_.max_speed_m_per_s) {
     v = limits_.max_speed_m_per_s;
-    result = kReelClampedHigh;
+    result = command_code::kClamped;
   } else if (v < limits_.min_speed_m_per_s) {
     v = limits_.min_speed_m_per_s;
-    result = kReelClampedLow;
+    result = command_code::kTooSmall;
   }
   const double v0 = state_.speed_m_per_s;
   const double dv = v - v0;
@@ -56,8 +56,8 @@ int Reel::set_speed(double now_s, double speed_m_per_s, double duration_s) {
 
 int Reel::change_length(double now_s, double delta_length_m, double duration_s) {
   if (!std::isfinite(delta_length_m) || std::isnan(duration_s) || std::isinf(duration_s))
-    return kReelRejectedBadValue;
-  if (state_.status == ReelStatus::kDetached) return kReelRejectedDetached;
+    return command_code::kInvalid;
+  if (state_.status == ReelStatus::kDetached) return command_code::kUnavailable;
   const double a = limits_.max_acc_m_per_s2;
   state_.n_phases = 0;
   state_.current_phase = 0;
@@ -79,8 +79,9 @@ int Reel::change_length(double now_s, double delta_length_m, double duration_s) 
   const double vmax = D > 0.0 ? limits_.max_speed_m_per_s : -limits_.min_speed_m_per_s;
   if (dist == 0.0 || vmax <= 0.0) {
     if (state_.n_phases == 0) state_.mode = ReelMode::kSteady;
-    if (dist == 0.0) return kReelOk;
-    return D > 0.0 ? kReelClampedHigh : kReelClampedLow;  // this direction is not allowed
+    if (dist == 0.0) return command_code::kOk;
+    return D > 0.0 ? command_code::kClamped
+                   : command_code::kTooSmall;  // this direction is not allowed
   }
   // Trapezoidal speed profile with the maximum acceleration; cruise speed v_c chosen so that the
   // profile takes the requested time: dist = v_c (tau - v_c / a).
@@ -96,7 +97,7 @@ int Reel::change_length(double now_s, double delta_length_m, double duration_s) 
   add_phase(sgn * a, start_s + t_acc, sgn * vc);
   add_phase(0.0, start_s + t_acc + t_cruise, sgn * vc);
   add_phase(-sgn * a, start_s + t_acc + t_cruise + t_acc, 0.0);
-  return kReelOk;
+  return command_code::kOk;
 }
 
 void Reel::detach() {

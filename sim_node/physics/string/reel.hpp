@@ -5,6 +5,8 @@
 // length reaches the minimum leader length). Integration is exact (no time-step error).
 #pragma once
 
+#include "physics/common/command_code.hpp"
+
 namespace ves {
 
 // Reel modes of Table 2.
@@ -17,17 +19,6 @@ enum class ReelMode : int {
 
 // Why a reel last stopped by itself (reported alongside the mode).
 enum class ReelStatus : int { kOk = 0, kEmpty = 1, kFull = 2, kDetached = 3 };
-
-// Command return codes (Table 2 convention of set_resistance: 0 ok, 1 clamped because too
-// large, 2 clamped because too small; negative: rejected, nothing changed).
-enum ReelCommandResult : int {
-  kReelOk = 0,
-  kReelClampedHigh = 1,
-  kReelClampedLow = 2,
-  kReelRejectedBadValue = -1,  // NaN or infinite argument
-  kReelRejectedDetached = -2,  // the tether on this reel has been cut
-  kReelRejectedBadIndex = -3   // no such tether / reel
-};
 
 struct ReelLimits {
   double min_speed_m_per_s = -0.1;  // <= 0
@@ -57,11 +48,15 @@ class Reel {
   Reel() = default;
   Reel(const ReelLimits& limits, double initial_outlet_m);
 
+  // Commands return a command_code (command_code.hpp): kOk; kClamped / kTooSmall when the speed
+  // limit above / below was used instead; kInvalid for a NaN or infinite argument and
+  // kUnavailable on a detached reel (both: nothing changed).
   // Table 2 set_reel_speed(v, t): reach speed v within duration t (as fast as the hardware
   // allows if t is too short or not positive). The speed is clamped to the limits.
   int set_speed(double now_s, double speed_m_per_s, double duration_s);
   // Table 2 change_tether_length(dL, t): reel out dL metres (negative: in) in about t seconds;
-  // if not steady, a set_speed(0, 0) is executed first.
+  // if not steady, a set_speed(0, 0) is executed first. kClamped / kTooSmall: reeling out / in
+  // is not allowed by the limits (the reel only stops).
   int change_length(double now_s, double delta_length_m, double duration_s);
   // Stops the reel at once and marks it detached (its tether was cut).
   void detach();

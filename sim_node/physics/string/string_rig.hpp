@@ -153,7 +153,9 @@ class StringRig {
   long advance_to(double t_end_s);
   void step(double dt_s);  // one step of the given size (dt <= stable_dt() is the caller's job)
 
-  // ---- Table 2 reads (w: main tether index). Bad index: NaN or a negative return. ----
+  // ---- Table 2 reads (w: main tether index). Bad index: NaN, or a negative command_code
+  // (command_code.hpp: kBadIndex for w outside 0..Nw-1, kUnavailable for no aux/extra reel at
+  // Remote Unit w or, for the root direction, a cut tether). ----
   double get_time() const { return state_.time_s; }
   int get_tether_tip_direction(int w, Vec3& unit) const;
   int get_tether_root_direction(int w, Vec3& unit) const;
@@ -166,13 +168,16 @@ class StringRig {
   double get_extratether_outlet_length(int w) const;
   double get_extratether_remaining_length(int w) const;
   double get_reel_command_timeremain(int w) const;
-  int get_reel_mode(int w) const;  // 1..4, or kReelRejectedBadIndex
+  int get_reel_mode(int w) const;  // 1..4 (ReelMode), or a negative command_code
   int get_auxreel_mode(int w) const;
   int get_extrareel_mode(int w) const;
   int get_reel_status(int w) const;  // ReelStatus
   bool tether_cut(int w) const;
 
-  // ---- Table 2 commands: ReelCommandResult codes; never throw on bad input ----
+  // ---- Table 2 commands: command_code values (the C API's VES_* numbers); never throw on bad
+  // input. kOk; kClamped / kTooSmall: the limit above / below was used; kInvalid: NaN or
+  // infinite value; kBadIndex: w outside 0..Nw-1; kUnavailable: no aux/extra reel at Remote
+  // Unit w, or the tether is cut. Rejections change nothing. ----
   int set_reel_speed(int w, double v_m_per_s, double t_s);
   int set_auxreel_speed(int w, double v_m_per_s, double t_s);
   int set_extrareel_speed(int w, double v_m_per_s, double t_s);
@@ -186,10 +191,10 @@ class StringRig {
 
   // ---- electrodynamics (Table 2). Commands take effect at the next step (or update_electrics).
   // set_gun_CV: clamps (I, V) to the gun limits (electron_gun.hpp), stores and returns the
-  // values applied in I and V; 0 if unchanged, 1 if clamped, kReelRejectedBadValue for NaN/inf.
+  // values applied in I and V; kOk if unchanged, kClamped if clamped, kInvalid for NaN/inf.
   int set_gun_CV(double& I_A, double& V_V);
-  // set_resistance: clamps R into [0, max_resistance]; 0 ok, 1 too large, 2 too small,
-  // kReelRejectedBadIndex / kReelRejectedBadValue (nothing changed).
+  // set_resistance: clamps R into [0, max_resistance]; kOk, kClamped (too large), kTooSmall,
+  // kBadIndex / kInvalid (NaN; nothing changed).
   int set_resistance(int w, double& R_Ohm);
   double get_potdrop(int w) const;         // I_root R_pot of main tether w [V] (NaN: bad w)
   double get_tether_current(int w) const;  // root current of main tether w [A]
@@ -210,7 +215,9 @@ class StringRig {
   Vec3 coulomb_force_per_length(int s, int k) const;
   bool gravity_gradient_on() const { return gravity_on_; }
 
-  // ---- hooks for the thermal and electric models ----
+  // ---- hooks for the thermal and electric models: per-point arrays of string string_index
+  // (n = its point count). command_code: kOk, kBadIndex (no such string), kInvalid (NULL, wrong
+  // n, a non-finite value or a temperature <= 0 K; nothing changed). ----
   int set_string_temperature(int string_index, const double* T_K, int n);
   int set_string_potential(int string_index, const double* V, int n);
 

@@ -19,6 +19,12 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// The code for a reel that reel_index did not find: main tether w does not exist, or Remote Unit
+// w has no aux/extra reel.
+int missing_reel_code(int w, int nw) {
+  return (w < 0 || w >= nw) ? command_code::kBadIndex : command_code::kUnavailable;
+}
+
 }  // namespace
 
 int StringRig::reel_index(StringKind kind, int w) const {
@@ -37,19 +43,19 @@ int StringRig::extra_string(int w) const {
 
 int StringRig::get_tether_tip_direction(int w, Vec3& unit) const {
   unit.setZero();
-  if (w < 0 || w >= params_.Nw) return kReelRejectedBadIndex;
+  if (w < 0 || w >= params_.Nw) return command_code::kBadIndex;
   unit = unit_or_zero(state_.point_r[size_t(1 + w)] - state_.point_r[0]);
-  return 0;
+  return command_code::kOk;
 }
 
 int StringRig::get_tether_root_direction(int w, Vec3& unit) const {
   unit.setZero();
-  if (w < 0 || w >= params_.Nw) return kReelRejectedBadIndex;
-  if (!state_.root_attached[size_t(w)]) return kReelRejectedDetached;
+  if (w < 0 || w >= params_.Nw) return command_code::kBadIndex;
+  if (!state_.root_attached[size_t(w)]) return command_code::kUnavailable;
   const StringInfo& si = strings_[size_t(w)];
   const size_t i = size_t(si.first_node + 1);
   unit = unit_or_zero(Vec3(state_.x[i], state_.y[i], state_.z[i]) - state_.point_r[0]);
-  return 0;
+  return command_code::kOk;
 }
 
 double StringRig::get_tension(int w) const {
@@ -99,19 +105,23 @@ double StringRig::get_reel_command_timeremain(int w) const {
 }
 int StringRig::get_reel_mode(int w) const {
   const int r = reel_index(StringKind::kMain, w);
-  return r < 0 ? kReelRejectedBadIndex : static_cast<int>(state_.reels[size_t(r)].state().mode);
+  return r < 0 ? missing_reel_code(w, params_.Nw)
+               : static_cast<int>(state_.reels[size_t(r)].state().mode);
 }
 int StringRig::get_auxreel_mode(int w) const {
   const int r = reel_index(StringKind::kAux, w);
-  return r < 0 ? kReelRejectedBadIndex : static_cast<int>(state_.reels[size_t(r)].state().mode);
+  return r < 0 ? missing_reel_code(w, params_.Nw)
+               : static_cast<int>(state_.reels[size_t(r)].state().mode);
 }
 int StringRig::get_extrareel_mode(int w) const {
   const int r = reel_index(StringKind::kExtra, w);
-  return r < 0 ? kReelRejectedBadIndex : static_cast<int>(state_.reels[size_t(r)].state().mode);
+  return r < 0 ? missing_reel_code(w, params_.Nw)
+               : static_cast<int>(state_.reels[size_t(r)].state().mode);
 }
 int StringRig::get_reel_status(int w) const {
   const int r = reel_index(StringKind::kMain, w);
-  return r < 0 ? kReelRejectedBadIndex : static_cast<int>(state_.reels[size_t(r)].state().status);
+  return r < 0 ? missing_reel_code(w, params_.Nw)
+               : static_cast<int>(state_.reels[size_t(r)].state().status);
 }
 bool StringRig::tether_cut(int w) const {
   return w >= 0 && w < params_.Nw && !state_.root_attached[size_t(w)];
@@ -119,62 +129,63 @@ bool StringRig::tether_cut(int w) const {
 
 int StringRig::set_reel_speed(int w, double v, double t) {
   const int r = reel_index(StringKind::kMain, w);
-  return r < 0 ? kReelRejectedBadIndex : state_.reels[size_t(r)].set_speed(state_.time_s, v, t);
+  return r < 0 ? missing_reel_code(w, params_.Nw)
+               : state_.reels[size_t(r)].set_speed(state_.time_s, v, t);
 }
 int StringRig::set_auxreel_speed(int w, double v, double t) {
   const int r = reel_index(StringKind::kAux, w);
-  if (r < 0) return kReelRejectedBadIndex;
+  if (r < 0) return missing_reel_code(w, params_.Nw);
   // Table 2: the speed is multiplied by (initial aux length / main length).
   return state_.reels[size_t(r)].set_speed(state_.time_s, v * strings_[size_t(r)].reel_speed_factor,
                                            t);
 }
 int StringRig::set_extrareel_speed(int w, double v, double t) {
   const int r = reel_index(StringKind::kExtra, w);
-  if (r < 0) return kReelRejectedBadIndex;
+  if (r < 0) return missing_reel_code(w, params_.Nw);
   return state_.reels[size_t(r)].set_speed(state_.time_s, v * strings_[size_t(r)].reel_speed_factor,
                                            t);
 }
 int StringRig::change_tether_length(int w, double dL, double t) {
   const int r = reel_index(StringKind::kMain, w);
-  return r < 0 ? kReelRejectedBadIndex
+  return r < 0 ? missing_reel_code(w, params_.Nw)
                : state_.reels[size_t(r)].change_length(state_.time_s, dL, t);
 }
 int StringRig::change_auxtether_length(int w, double dL, double t) {
   const int r = reel_index(StringKind::kAux, w);
-  return r < 0 ? kReelRejectedBadIndex
+  return r < 0 ? missing_reel_code(w, params_.Nw)
                : state_.reels[size_t(r)].change_length(state_.time_s, dL, t);
 }
 int StringRig::change_extratether_length(int w, double dL, double t) {
   const int r = reel_index(StringKind::kExtra, w);
-  return r < 0 ? kReelRejectedBadIndex
+  return r < 0 ? missing_reel_code(w, params_.Nw)
                : state_.reels[size_t(r)].change_length(state_.time_s, dL, t);
 }
 
 int StringRig::set_thrust_scalar(int w, double F) {
-  if (w < 0 || w >= params_.Nw) return kReelRejectedBadIndex;
-  if (!std::isfinite(F)) return kReelRejectedBadValue;
+  if (w < 0 || w >= params_.Nw) return command_code::kBadIndex;
+  if (!std::isfinite(F)) return command_code::kInvalid;
   state_.thrust_scalar_N[size_t(w)] = F;
   state_.thrust_scalar_mode[size_t(w)] = 1;
-  return kReelOk;
+  return command_code::kOk;
 }
 
 int StringRig::set_thrust_vector(int w, const Vec3& F) {
-  if (w < 0 || w >= params_.Nw) return kReelRejectedBadIndex;
-  if (!F.allFinite()) return kReelRejectedBadValue;
+  if (w < 0 || w >= params_.Nw) return command_code::kBadIndex;
+  if (!F.allFinite()) return command_code::kInvalid;
   state_.thrust_vector_N[size_t(w)] = F;
   state_.thrust_scalar_mode[size_t(w)] = 0;
-  return kReelOk;
+  return command_code::kOk;
 }
 
 int StringRig::set_additional_force(double dFds) {
-  if (!std::isfinite(dFds)) return kReelRejectedBadValue;
+  if (!std::isfinite(dFds)) return command_code::kInvalid;
   state_.additional_force_N_per_m = dFds;
-  return kReelOk;
+  return command_code::kOk;
 }
 
 int StringRig::cut_tether(int w) {
-  if (w < 0 || w >= params_.Nw) return kReelRejectedBadIndex;
-  if (!state_.root_attached[size_t(w)]) return kReelRejectedDetached;
+  if (w < 0 || w >= params_.Nw) return command_code::kBadIndex;
+  if (!state_.root_attached[size_t(w)]) return command_code::kUnavailable;
   const StringInfo& si = strings_[size_t(w)];
   state_.root_attached[size_t(w)] = 0;
   // The root node becomes a free end carrying its half cell (it had the spacecraft's velocity).
@@ -185,32 +196,34 @@ int StringRig::cut_tether(int w) {
   // The spacecraft no longer feels this root: take its share out of the stored force (the free
   // root node keeps it), so the next half kick does not count it twice.
   state_.point_f[size_t(si.root_point)] -= Vec3(state_.fx[i], state_.fy[i], state_.fz[i]);
-  return kReelOk;
+  return command_code::kOk;
 }
 
 int StringRig::set_string_temperature(int s, const double* T_K, int n) {
-  if (s < 0 || s >= string_count() || T_K == nullptr) return kReelRejectedBadIndex;
+  if (s < 0 || s >= string_count()) return command_code::kBadIndex;
+  if (T_K == nullptr) return command_code::kInvalid;
   const StringInfo& si = strings_[size_t(s)];
-  if (n != si.n_nodes) return kReelRejectedBadIndex;
+  if (n != si.n_nodes) return command_code::kInvalid;
   for (int k = 0; k < n; ++k)
-    if (!std::isfinite(T_K[k]) || !(T_K[k] > 0.0)) return kReelRejectedBadValue;
+    if (!std::isfinite(T_K[k]) || !(T_K[k] > 0.0)) return command_code::kInvalid;
   for (int k = 0; k < n; ++k) state_.temperature_K[size_t(si.first_node + k)] = T_K[k];
   recompute_rest_factors(s);
-  return kReelOk;
+  return command_code::kOk;
 }
 
 int StringRig::set_string_potential(int s, const double* V, int n) {
-  if (s < 0 || s >= string_count() || V == nullptr) return kReelRejectedBadIndex;
+  if (s < 0 || s >= string_count()) return command_code::kBadIndex;
+  if (V == nullptr) return command_code::kInvalid;
   const StringInfo& si = strings_[size_t(s)];
-  if (n != si.n_nodes) return kReelRejectedBadIndex;
+  if (n != si.n_nodes) return command_code::kInvalid;
   for (int k = 0; k < n; ++k)
-    if (!std::isfinite(V[k])) return kReelRejectedBadValue;
+    if (!std::isfinite(V[k])) return command_code::kInvalid;
   for (int k = 0; k < n; ++k) state_.potential_V[size_t(si.first_node + k)] = V[k];
-  return kReelOk;
+  return command_code::kOk;
 }
 
 int StringRig::set_gun_CV(double& I_A, double& V_V) {
-  if (!std::isfinite(I_A) || !std::isfinite(V_V)) return kReelRejectedBadValue;
+  if (!std::isfinite(I_A) || !std::isfinite(V_V)) return command_code::kInvalid;
   const int code = clamp_gun_command(gun_limits_, &I_A, &V_V);
   state_.gun_current_A = I_A;
   state_.gun_voltage_V = V_V;
@@ -219,8 +232,8 @@ int StringRig::set_gun_CV(double& I_A, double& V_V) {
 }
 
 int StringRig::set_resistance(int w, double& R_Ohm) {
-  if (w < 0 || w >= params_.Nw) return kReelRejectedBadIndex;
-  if (std::isnan(R_Ohm)) return kReelRejectedBadValue;
+  if (w < 0 || w >= params_.Nw) return command_code::kBadIndex;
+  if (std::isnan(R_Ohm)) return command_code::kInvalid;
   const int code = clamp_resistance(params_.max_resistance, &R_Ohm);
   state_.resistance_Ohm[size_t(w)] = R_Ohm;
   state_.electric_dirty = 1;

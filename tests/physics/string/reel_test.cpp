@@ -33,7 +33,7 @@ TEST(Reel, SpeedCommandModesAndRamp) {
   Reel reel(limits(), 1000.0);
   EXPECT_EQ(reel.state().mode, ReelMode::kSteady);
   // 0.05 m/s within 10 s: acceleration 0.005 < max; mode 3 during, 2 after.
-  EXPECT_EQ(reel.set_speed(0.0, 0.05, 10.0), kReelOk);
+  EXPECT_EQ(reel.set_speed(0.0, 0.05, 10.0), command_code::kOk);
   EXPECT_EQ(reel.state().mode, ReelMode::kSpeedCommand);
   EXPECT_NEAR(reel.command_time_remaining_s(0.0), 10.0, 1e-12);
   run(reel, 0.0, 5.0, 0.3);
@@ -47,7 +47,7 @@ TEST(Reel, SpeedCommandModesAndRamp) {
   EXPECT_NEAR(reel.state().outlet_m, 1000.0 + 0.25 + 0.5, 1e-9);
   EXPECT_EQ(reel.command_time_remaining_s(20.0), 0.0);
   // Stop as fast as possible (t = 0): max acceleration, 5 s; mode 1 after.
-  EXPECT_EQ(reel.set_speed(20.0, 0.0, 0.0), kReelOk);
+  EXPECT_EQ(reel.set_speed(20.0, 0.0, 0.0), command_code::kOk);
   EXPECT_NEAR(reel.command_time_remaining_s(20.0), 5.0, 1e-12);
   run(reel, 20.0, 30.0, 0.7);
   EXPECT_EQ(reel.state().mode, ReelMode::kSteady);
@@ -56,25 +56,25 @@ TEST(Reel, SpeedCommandModesAndRamp) {
 
 TEST(Reel, SpeedIsClampedWithTable2Codes) {
   Reel reel(limits(), 1000.0);
-  EXPECT_EQ(reel.set_speed(0.0, 5.0, 1.0), kReelClampedHigh);
+  EXPECT_EQ(reel.set_speed(0.0, 5.0, 1.0), command_code::kClamped);
   run(reel, 0.0, 100.0, 1.0);
   EXPECT_EQ(reel.state().speed_m_per_s, 0.1);
-  EXPECT_EQ(reel.set_speed(100.0, -5.0, 1.0), kReelClampedLow);
+  EXPECT_EQ(reel.set_speed(100.0, -5.0, 1.0), command_code::kTooSmall);
   run(reel, 100.0, 200.0, 1.0);
   EXPECT_EQ(reel.state().speed_m_per_s, -0.1);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const ReelState before = reel.state();
-  EXPECT_EQ(reel.set_speed(200.0, nan, 1.0), kReelRejectedBadValue);
-  EXPECT_EQ(reel.set_speed(200.0, 0.0, nan), kReelRejectedBadValue);
+  EXPECT_EQ(reel.set_speed(200.0, nan, 1.0), command_code::kInvalid);
+  EXPECT_EQ(reel.set_speed(200.0, 0.0, nan), command_code::kInvalid);
   EXPECT_EQ(reel.change_length(200.0, std::numeric_limits<double>::infinity(), 1.0),
-            kReelRejectedBadValue);
+            command_code::kInvalid);
   EXPECT_EQ(reel.state().speed_m_per_s, before.speed_m_per_s);
   EXPECT_EQ(reel.state().mode, before.mode);
 }
 
 TEST(Reel, LengthCommandMovesExactlyDeltaLInRequestedTime) {
   Reel reel(limits(), 1000.0);
-  EXPECT_EQ(reel.change_length(0.0, 50.0, 600.0), kReelOk);
+  EXPECT_EQ(reel.change_length(0.0, 50.0, 600.0), command_code::kOk);
   EXPECT_EQ(reel.state().mode, ReelMode::kLengthCommand);
   EXPECT_NEAR(reel.command_time_remaining_s(0.0), 600.0, 1e-9);
   run(reel, 0.0, 300.0, 0.37);
@@ -84,7 +84,7 @@ TEST(Reel, LengthCommandMovesExactlyDeltaLInRequestedTime) {
   EXPECT_EQ(reel.state().mode, ReelMode::kSteady);
   EXPECT_NEAR(reel.state().outlet_m, 1050.0, 1e-9);
   // Too short a time: as fast as the hardware allows (speed and acceleration limits).
-  EXPECT_EQ(reel.change_length(700.0, -200.0, 1.0), kReelOk);
+  EXPECT_EQ(reel.change_length(700.0, -200.0, 1.0), command_code::kOk);
   const double t_min = 200.0 / 0.1 + 0.1 / 0.01;
   EXPECT_NEAR(reel.command_time_remaining_s(700.0), t_min, 1e-9);
   run(reel, 700.0, 700.0 + t_min + 1.0, 0.5);
@@ -95,10 +95,10 @@ TEST(Reel, LengthCommandMovesExactlyDeltaLInRequestedTime) {
 // still takes the requested time (the textbook root formula gave 1.34e9 s for 1e9 s).
 TEST(Reel, SlowLengthCommandTakesTheRequestedTime) {
   Reel reel(limits(), 1000.0);
-  EXPECT_EQ(reel.change_length(0.0, 10.0, 1e9), kReelOk);
+  EXPECT_EQ(reel.change_length(0.0, 10.0, 1e9), command_code::kOk);
   EXPECT_NEAR(reel.command_time_remaining_s(0.0), 1e9, 1e-6 * 1e9);
   Reel quick(limits(), 1000.0);
-  EXPECT_EQ(quick.change_length(0.0, 1e-3, 1e5), kReelOk);
+  EXPECT_EQ(quick.change_length(0.0, 1e-3, 1e5), command_code::kOk);
   EXPECT_NEAR(quick.command_time_remaining_s(0.0), 1e5, 1e-6 * 1e5);
 }
 
@@ -108,7 +108,7 @@ TEST(Reel, LengthCommandWhileMovingStopsFirst) {
   run(reel, 0.0, 20.0, 1.0);
   ASSERT_EQ(reel.state().mode, ReelMode::kMoving);
   const double l0 = reel.state().outlet_m;
-  EXPECT_EQ(reel.change_length(20.0, 30.0, 500.0), kReelOk);
+  EXPECT_EQ(reel.change_length(20.0, 30.0, 500.0), command_code::kOk);
   // The implicit stop (10 s) is part of the command; the total change is still dL.
   run(reel, 20.0, 600.0, 1.0);
   EXPECT_EQ(reel.state().mode, ReelMode::kSteady);
@@ -134,8 +134,8 @@ TEST(Reel, EmptyAndFullReelsStopWithStatus) {
 TEST(Reel, DetachedReelRejectsCommands) {
   Reel reel(limits(), 1000.0);
   reel.detach();
-  EXPECT_EQ(reel.set_speed(0.0, 0.1, 1.0), kReelRejectedDetached);
-  EXPECT_EQ(reel.change_length(0.0, 1.0, 1.0), kReelRejectedDetached);
+  EXPECT_EQ(reel.set_speed(0.0, 0.1, 1.0), command_code::kUnavailable);
+  EXPECT_EQ(reel.change_length(0.0, 1.0, 1.0), command_code::kUnavailable);
   EXPECT_EQ(reel.state().status, ReelStatus::kDetached);
 }
 

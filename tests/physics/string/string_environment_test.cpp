@@ -115,9 +115,9 @@ TEST(StringElectric, ThrustFallsWithThePotentiometerDrop) {
   EXPECT_EQ(rig1.set_resistance(0, R), 2);
   EXPECT_EQ(R, 0.0);
   R = 1.0;
-  EXPECT_EQ(rig1.set_resistance(9, R), kReelRejectedBadIndex);
+  EXPECT_EQ(rig1.set_resistance(9, R), command_code::kBadIndex);
   R = std::nan("");
-  EXPECT_EQ(rig1.set_resistance(0, R), kReelRejectedBadValue);
+  EXPECT_EQ(rig1.set_resistance(0, R), command_code::kInvalid);
   EXPECT_EQ(rig1.get_resistance(0), 0.0);
 }
 
@@ -154,7 +154,7 @@ TEST(StringElectric, GunCommandsAreClampedToTheTable1Limits) {
   EXPECT_EQ(rig.set_gun_CV(I, V), 0);
   EXPECT_EQ(rig.get_gun_current(), 0.001);
   I = std::nan(""), V = 1000.0;
-  EXPECT_EQ(rig.set_gun_CV(I, V), kReelRejectedBadValue);
+  EXPECT_EQ(rig.set_gun_CV(I, V), command_code::kInvalid);
   EXPECT_EQ(rig.get_gun_current(), 0.001);  // unchanged
 }
 
@@ -194,7 +194,7 @@ TEST(StringElectric, CircuitsAreSolvedAtTheElectricCadence) {
 TEST(StringElectric, CutTetherCarriesNoCurrent) {
   StringRig rig(electric_rig());
   rig.advance_to(5.0);
-  EXPECT_EQ(rig.cut_tether(2), kReelOk);
+  EXPECT_EQ(rig.cut_tether(2), command_code::kOk);
   rig.advance_to(6.0);
   EXPECT_EQ(rig.get_tether_current(2), 0.0);
   EXPECT_GT(rig.get_tether_current(1), 0.0);

@@ -76,28 +76,30 @@ TEST(StringRig, BadCommandsReturnCodesAndChangeNothing) {
   StringRig rig(small_rig_params());
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(rig.set_reel_speed(7, 0.1, 1.0), kReelRejectedBadIndex);
-  EXPECT_EQ(rig.set_reel_speed(-1, 0.1, 1.0), kReelRejectedBadIndex);
-  EXPECT_EQ(rig.set_reel_speed(0, nan, 1.0), kReelRejectedBadValue);
-  EXPECT_EQ(rig.change_tether_length(0, inf, 1.0), kReelRejectedBadValue);
-  EXPECT_EQ(rig.set_auxreel_speed(0, 0.1, 1.0), kReelRejectedBadIndex);  // no auxtethers
-  EXPECT_EQ(rig.set_extrareel_speed(0, 0.1, 1.0), kReelRejectedBadIndex);
-  EXPECT_EQ(rig.set_thrust_scalar(0, nan), kReelRejectedBadValue);
-  EXPECT_EQ(rig.set_thrust_vector(0, Vec3(0, inf, 0)), kReelRejectedBadValue);
-  EXPECT_EQ(rig.set_thrust_vector(3, Vec3::Zero()), kReelRejectedBadIndex);
-  EXPECT_EQ(rig.set_additional_force(nan), kReelRejectedBadValue);
-  EXPECT_EQ(rig.cut_tether(99), kReelRejectedBadIndex);
+  EXPECT_EQ(rig.set_reel_speed(7, 0.1, 1.0), command_code::kBadIndex);
+  EXPECT_EQ(rig.set_reel_speed(-1, 0.1, 1.0), command_code::kBadIndex);
+  EXPECT_EQ(rig.set_reel_speed(0, nan, 1.0), command_code::kInvalid);
+  EXPECT_EQ(rig.change_tether_length(0, inf, 1.0), command_code::kInvalid);
+  EXPECT_EQ(rig.set_auxreel_speed(0, 0.1, 1.0), command_code::kUnavailable);  // no auxtethers
+  EXPECT_EQ(rig.set_extrareel_speed(0, 0.1, 1.0), command_code::kUnavailable);
+  EXPECT_EQ(rig.get_auxreel_mode(0), command_code::kUnavailable);
+  EXPECT_EQ(rig.set_auxreel_speed(3, 0.1, 1.0), command_code::kBadIndex);
+  EXPECT_EQ(rig.set_thrust_scalar(0, nan), command_code::kInvalid);
+  EXPECT_EQ(rig.set_thrust_vector(0, Vec3(0, inf, 0)), command_code::kInvalid);
+  EXPECT_EQ(rig.set_thrust_vector(3, Vec3::Zero()), command_code::kBadIndex);
+  EXPECT_EQ(rig.set_additional_force(nan), command_code::kInvalid);
+  EXPECT_EQ(rig.cut_tether(99), command_code::kBadIndex);
   EXPECT_TRUE(std::isnan(rig.get_tension(5)));
   EXPECT_TRUE(std::isnan(rig.get_tether_outlet_length(-2)));
-  EXPECT_EQ(rig.get_reel_mode(3), kReelRejectedBadIndex);
+  EXPECT_EQ(rig.get_reel_mode(3), command_code::kBadIndex);
   Vec3 u(1, 1, 1);
-  EXPECT_EQ(rig.get_tether_tip_direction(3, u), kReelRejectedBadIndex);
+  EXPECT_EQ(rig.get_tether_tip_direction(3, u), command_code::kBadIndex);
   EXPECT_EQ(u, Vec3::Zero());
   // Clamping follows the set_resistance convention: 1 too large, 2 too small.
-  EXPECT_EQ(rig.set_reel_speed(0, 10.0, 1.0), kReelClampedHigh);
-  EXPECT_EQ(rig.set_reel_speed(1, -10.0, 1.0), kReelClampedLow);
+  EXPECT_EQ(rig.set_reel_speed(0, 10.0, 1.0), command_code::kClamped);
+  EXPECT_EQ(rig.set_reel_speed(1, -10.0, 1.0), command_code::kTooSmall);
   const std::uint64_t h0 = state_hash(rig);
-  EXPECT_EQ(rig.set_reel_speed(0, nan, 0.0), kReelRejectedBadValue);
+  EXPECT_EQ(rig.set_reel_speed(0, nan, 0.0), command_code::kInvalid);
   EXPECT_EQ(state_hash(rig), h0);
 }
 
@@ -297,10 +299,10 @@ TEST(StringRig, CutTetherFliesOffOrIsHeldByAuxtethers) {
   StringRig rig(p);
   const double tension_other = rig.get_tension(2);
   const Vec3 P0 = rig.total_momentum();
-  ASSERT_EQ(rig.cut_tether(0), kReelOk);
-  EXPECT_EQ(rig.cut_tether(0), kReelRejectedDetached);
+  ASSERT_EQ(rig.cut_tether(0), command_code::kOk);
+  EXPECT_EQ(rig.cut_tether(0), command_code::kUnavailable);
   EXPECT_TRUE(rig.tether_cut(0));
-  EXPECT_EQ(rig.set_reel_speed(0, 0.1, 1.0), kReelRejectedDetached);
+  EXPECT_EQ(rig.set_reel_speed(0, 0.1, 1.0), command_code::kUnavailable);
   rig.advance_to(200.0);
   // Free flight: the cut tether's root moves away at about the tip speed Omega L.
   const double root_distance = (rig.node_position(0, 0) - rig.point_position(0)).norm();
@@ -337,18 +339,21 @@ TEST(StringRig, TemperatureSetsTheRestLength) {
   const StringInfo& si = rig.string_info(0);
   // Straight, unstretched tether: cooling by 100 K strains it by alpha dT / (1 - alpha dT).
   std::vector<double> T(size_t(si.n_nodes), p.thermal_T_ref - 100.0);
-  ASSERT_EQ(rig.set_string_temperature(0, T.data(), si.n_nodes), kReelOk);
+  ASSERT_EQ(rig.set_string_temperature(0, T.data(), si.n_nodes), command_code::kOk);
   rig.step(1e-9);
   const double a_dT = p.thermal_expansion * 100.0;
   EXPECT_NEAR(rig.get_tension(0) / (si.EA_N * (1.0 / (1.0 - a_dT) - 1.0)), 1.0, 1e-6);
   // Heating makes it slack (tethers cannot push).
   std::fill(T.begin(), T.end(), p.thermal_T_ref + 100.0);
-  ASSERT_EQ(rig.set_string_temperature(0, T.data(), si.n_nodes), kReelOk);
+  ASSERT_EQ(rig.set_string_temperature(0, T.data(), si.n_nodes), command_code::kOk);
   rig.step(1e-9);
   EXPECT_EQ(rig.get_tension(0), 0.0);
   T[3] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(rig.set_string_temperature(0, T.data(), si.n_nodes), kReelRejectedBadValue);
-  EXPECT_EQ(rig.set_string_temperature(0, T.data(), 3), kReelRejectedBadIndex);
+  EXPECT_EQ(rig.set_string_temperature(0, T.data(), si.n_nodes), command_code::kInvalid);
+  EXPECT_EQ(rig.set_string_temperature(0, T.data(), 3), command_code::kInvalid);
+  EXPECT_EQ(rig.set_string_temperature(0, nullptr, si.n_nodes), command_code::kInvalid);
+  EXPECT_EQ(rig.set_string_temperature(rig.string_count(), T.data(), si.n_nodes),
+            command_code::kBadIndex);
 }
 
 TEST(StringRig, SlowHeatingLengthensTheSpinningTetherByAlphaDeltaTL) {
@@ -424,8 +429,8 @@ TEST(StringRig, AuxAndExtraReelSpeedsUseTheLengthRatio) {
   const double f_extra = rig.string_info(rig.extra_string(2)).initial_length_m / p.L0init;
   EXPECT_NEAR(f_aux, 2.0 * 3.14159265358979323846 / 3.0, 1e-12);
   EXPECT_NEAR(f_extra, 0.5, 1e-15);
-  EXPECT_EQ(rig.set_auxreel_speed(0, 0.05, 1.0), kReelOk);
-  EXPECT_EQ(rig.set_extrareel_speed(2, 0.05, 1.0), kReelOk);
+  EXPECT_EQ(rig.set_auxreel_speed(0, 0.05, 1.0), command_code::kOk);
+  EXPECT_EQ(rig.set_extrareel_speed(2, 0.05, 1.0), command_code::kOk);
   EXPECT_EQ(rig.get_auxreel_mode(0), 3);
   rig.advance_to(20.0);
   EXPECT_EQ(rig.get_auxreel_mode(0), 2);
@@ -436,7 +441,7 @@ TEST(StringRig, AuxAndExtraReelSpeedsUseTheLengthRatio) {
   EXPECT_NEAR(reels[size_t(rig.string_info(rig.extra_string(2)).reel)].state().speed_m_per_s,
               0.05 * f_extra, 1e-15);
   // 100 s is too short at the extra reel's limits (0.05 m/s): fastest profile, 201 s.
-  EXPECT_EQ(rig.change_extratether_length(1, -10.0, 100.0), kReelOk);
+  EXPECT_EQ(rig.change_extratether_length(1, -10.0, 100.0), command_code::kOk);
   EXPECT_NEAR(
       rig.state().reels[size_t(rig.string_info(rig.extra_string(1)).reel)].command_time_remaining_s(
           rig.get_time()),
@@ -449,8 +454,8 @@ TEST(StringRig, AuxAndExtraReelSpeedsUseTheLengthRatio) {
   p.exclude_extratether1 = true;
   StringRig ex(p);
   EXPECT_EQ(ex.aux_string(1), -1);
-  EXPECT_EQ(ex.set_auxreel_speed(1, 0.05, 1.0), kReelRejectedBadIndex);
-  EXPECT_EQ(ex.set_extrareel_speed(1, 0.05, 1.0), kReelRejectedBadIndex);
+  EXPECT_EQ(ex.set_auxreel_speed(1, 0.05, 1.0), command_code::kUnavailable);
+  EXPECT_EQ(ex.set_extrareel_speed(1, 0.05, 1.0), command_code::kUnavailable);
   EXPECT_EQ(ex.string_count(), 3 + 2 + 2);
 }
 
