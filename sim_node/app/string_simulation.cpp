@@ -9,6 +9,7 @@
 #include "environment/solar_wind_epoch.hpp"
 #include "environment/string_rig_environment.hpp"
 #include "flight_commands.hpp"
+#include "io/inertia_text.hpp"
 #include "vesflight.h"
 
 namespace ves::app {
@@ -56,6 +57,10 @@ StringRigParams string_rig_params(const io::SimOptions& o) {
   p.endmassmethod_explicit = o.endmassmethod_explicit;
   p.scmass = o.scmass;
   p.sc_radius = o.sc_radius;
+  // sc_inertia: the option's text as a tensor ("" -> zero: the uniform sphere).
+  if (const std::string why = io::parse_inertia_tensor_text(o.sc_inertia, p.sc_inertia);
+      !why.empty())
+    throw std::invalid_argument("option sc_inertia = '" + o.sc_inertia + "' is invalid: " + why);
   p.spinperiod = o.spinperiod;
   p.t_forced_spinup = o.t_forced_spinup;
   p.auxtethers = o.auxtethers;

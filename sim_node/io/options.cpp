@@ -13,6 +13,8 @@
 #include <system_error>
 #include <type_traits>
 
+#include "io/inertia_text.hpp"
+
 namespace ves::io {
 
 namespace {
@@ -303,6 +305,15 @@ std::vector<OptionSpec> build_registry() {
   r.push_back(make("reel_min_leader", &S::reel_min_leader, "1e3", "m",
                    "Shortest main tether outlet a reel keeps out (the reel counts as full there)",
                    el, ">= 0", non_negative()));
+  r.push_back(make("sc_inertia", &S::sc_inertia, "", "kg m^2",
+                   "Spacecraft inertia tensor about its centre of mass, body frame: 3 principal "
+                   "moments \"Ixx,Iyy,Izz\" or 6 components \"Ixx,Iyy,Izz,Ixy,Ixz,Iyz\" (Ixy the "
+                   "tensor element, -int x y dm); empty: a uniform sphere, 2/5 scmass sc_radius^2",
+                   el, "finite, symmetric positive definite, triangle inequalities",
+                   [](const Value& v) {
+                     Mat3 tensor_kg_m2;
+                     return parse_inertia_tensor_text(std::get<std::string>(v), tensor_kg_m2);
+                   }));
 
   // Added: solar wind data.
   r.push_back(make("omni_dir", &S::omni_dir, "", "",

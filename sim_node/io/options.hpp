@@ -113,6 +113,7 @@ struct SimOptions {
   double thermal_dt{};             // [s] between temperature updates
   double coulomb_dt{};             // [s] between Coulomb force updates
   double reel_min_leader{};        // [m] shortest outlet a main reel keeps out
+  std::string sc_inertia;          // [kg m^2] spacecraft inertia tensor text ("": uniform sphere)
   std::string omni_dir;            // folder of the OMNI yearly files ("" -> $VES_OMNI_DIR, ...)
   bool fill_missing_years{};       // continue past the data with synthetic wind
   double dt_output{};              // [s] interval of the time-series output

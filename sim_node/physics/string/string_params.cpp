@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "physics/common/inertia_tensor.hpp"
+
 namespace ves {
 
 namespace {
@@ -108,8 +110,11 @@ void validate_string_rig_params(const StringRigParams& p) {
   require_finite("tether_voltage", p.tether_voltage);
   require_positive("thermal_T_ref", p.thermal_T_ref);
   if (p.omp_min_nodes < 0) fail("omp_min_nodes", double(p.omp_min_nodes), "must be >= 0");
-  for (int i = 0; i < 3; ++i) {
-    require_nonnegative("sc_inertia", p.sc_inertia[i]);
+  // sc_inertia: zero (the default sphere) or a physical tensor.
+  if (!p.sc_inertia.isZero()) {
+    const std::string problem = inertia_tensor_problem(p.sc_inertia);
+    if (!problem.empty())
+      throw std::invalid_argument("StringRigParams: option sc_inertia is invalid: " + problem);
   }
 }
 

@@ -105,7 +105,9 @@ struct StringRigParams {
   double electron_temperature_eV = 12.0;  // extra: solar wind T_e for lambda_De [eV]
 
   // --- spacecraft rigid body (attitude computed without back-reaction) ---
-  Vec3 sc_inertia = Vec3::Zero();  // extra: principal inertia [kg m^2]; zero: 2/5 m R^2 sphere
+  // extra: inertia tensor about the centre of mass, body frame [kg m^2] (option sc_inertia);
+  // zero: a uniform sphere, 2/5 scmass sc_radius^2 on every axis.
+  Mat3 sc_inertia = Mat3::Zero();
 
   // --- execution ---
   // extra: use OpenMP threads only for rigs with at least this many points. 8192 keeps the

@@ -30,6 +30,7 @@
 #include "physics/electric/tether_circuit.hpp"
 #include "physics/string/planet_environment.hpp"
 #include "physics/string/reel.hpp"
+#include "physics/string/spacecraft_inertia.hpp"
 #include "physics/string/string_params.hpp"
 #include "physics/string/wind_provider.hpp"
 #include "physics/thermal/wire_thermal.hpp"
@@ -298,7 +299,7 @@ class StringRig {
   double spin_rate_target_ = 0.0;                     // 2 pi / spinperiod [rad/s]
   Vec3 spin_axis_ = Vec3::UnitX();
   std::vector<Vec3> attach_body_;  // tether attachment on the spacecraft surface (body) [m]
-  Vec3 sc_inertia_ = Vec3::Zero();
+  SpacecraftInertia sc_inertia_;   // spacecraft rigid body (option sc_inertia or the sphere)
   StringRigState state_;
 
   // Scratch (sized at construction; never reallocated in the step loop).

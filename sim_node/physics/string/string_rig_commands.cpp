@@ -409,8 +409,7 @@ RigObservables StringRig::observables() const {
     o.reel_status.push_back(static_cast<int>(reel.state().status));
   }
   o.sc_attitude = st.sc_attitude;
-  const Mat3 R = st.sc_attitude.toRotationMatrix();
-  o.sc_omega_rad_per_s = R * (R.transpose() * st.sc_angmom_Nms).cwiseQuotient(sc_inertia_);
+  o.sc_omega_rad_per_s = sc_inertia_.omega_world(st.sc_attitude, st.sc_angmom_Nms);
   o.sc_potential_V = st.sc_potential_V;
   o.gun_current_A = st.gun_current_A;
   o.gun_voltage_V = st.gun_voltage_V;

@@ -23,14 +23,6 @@ namespace {
 
 constexpr std::int64_t kRecentreEvery = 1024;  // steps between floating-origin moves
 
-// Rotation by the rotation vector phi (exact exponential map).
-Quat quat_from_rotation_vector(const Vec3& phi) {
-  const double angle = phi.norm();
-  if (angle == 0.0) return Quat::Identity();
-  const Vec3 axis = phi / angle;
-  return Quat(Eigen::AngleAxisd(angle, axis));
-}
-
 }  // namespace
 
 void StringRig::compute_point_masses(const double* lengths, double* out) const {
@@ -439,12 +431,10 @@ void StringRig::finish_step(double dt) {
   st.impulse_thrust_Ns += h * (thrust_prev_ + st.thrust_N);
   st.impulse_total_Ns += h * (external_prev_ + st.external_N);
   // Spacecraft attitude (no back-reaction): torque of the root forces about its centre, with the
-  // tethers attached on the surface; L += tau dt/2, rotate by omega dt, L += tau dt/2.
-  const Mat3 R_old = st.sc_attitude.toRotationMatrix();
+  // tethers attached on the surface; L += tau dt/2, torque-free rotation over dt (exact for an
+  // isotropic body, else the principal-axis splitting of spacecraft_inertia.hpp), L += tau dt/2.
   st.sc_angmom_Nms += h * st.sc_torque_Nm;
-  const Vec3 L_body = R_old.transpose() * st.sc_angmom_Nms;
-  const Vec3 omega_world = R_old * L_body.cwiseQuotient(sc_inertia_);
-  st.sc_attitude = (quat_from_rotation_vector(dt * omega_world) * st.sc_attitude).normalized();
+  st.sc_attitude = sc_inertia_.rotate_free(st.sc_attitude, st.sc_angmom_Nms, dt);
   const Mat3 R = st.sc_attitude.toRotationMatrix();
   Vec3 torque = Vec3::Zero();
   for (int w = 0; w < params_.Nw; ++w)

@@ -125,13 +125,11 @@ void StringRig::build_topology() {
     const double phi = 2.0 * kPi * w / Nw;
     attach_body_.push_back(p.sc_radius * Vec3(0.0, std::cos(phi), std::sin(phi)));
   }
-  const double sphere = 0.4 * p.scmass * p.sc_radius * p.sc_radius;  // uniform sphere
-  sc_inertia_ = p.sc_inertia.isZero() ? Vec3(sphere, sphere, sphere) : p.sc_inertia;
-  for (int i = 0; i < 3; ++i)
-    if (!(sc_inertia_[i] > 0.0))
-      throw std::invalid_argument(
-          "StringRigParams: option sc_inertia has a zero component: "
-          "give all three principal moments or none");
+  // Inertia: option sc_inertia (body frame, checked by validate_string_rig_params), or by
+  // default a uniform sphere of mass scmass and radius sc_radius, 2/5 m R^2 on every axis.
+  const double sphere_kg_m2 = 0.4 * p.scmass * p.sc_radius * p.sc_radius;
+  sc_inertia_ = SpacecraftInertia(p.sc_inertia.isZero() ? Mat3(sphere_kg_m2 * Mat3::Identity())
+                                                        : p.sc_inertia);
 }
 
 void StringRig::initial_state() {
@@ -330,8 +328,9 @@ void StringRig::initialise_steady_spin(double omega_rad_per_s) {
       st.vx[i] = vel.x(), st.vy[i] = vel.y(), st.vz[i] = vel.z();
     }
   }
-  // The spacecraft body spins with the rig.
-  st.sc_angmom_Nms = Vec3(sc_inertia_.x() * W, 0.0, 0.0);
+  // The spacecraft body spins with the rig: omega = W x_hat at the initial (identity) attitude,
+  // so L = I omega = W times the first column of the body tensor.
+  st.sc_angmom_Nms = W * sc_inertia_.tensor_kg_m2().col(0);
 }
 
 void StringRig::restore_state(const StringRigState& s) {
