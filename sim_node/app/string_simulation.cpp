@@ -11,6 +11,7 @@
 #include "flight_commands.hpp"
 #include "physics/common/number_text.hpp"
 #include "string_rig_checkpoint.hpp"
+#include "io/inertia_text.hpp"
 #include "vesflight.h"
 
 namespace ves::app {
@@ -39,6 +40,15 @@ Vec3d to_array(const Vec3& v) {
 constexpr std::size_t kThrustHistoryMax = 2048;  // samples kept for the viewer's upper panel
 
 }  // namespace
+
+StringRigParams string_rig_params(const io::SimOptions& o) {
+  StringRigParams p = o;
+  if (const std::string why = io::parse_inertia_tensor_text(o.sc_inertia_text, p.sc_inertia);
+      !why.empty())
+    throw std::invalid_argument("option sc_inertia = '" + o.sc_inertia_text +
+                                "' is invalid: " + why);
+  return p;
+}
 
 HardwareLimitsData hardware_limits(const io::SimOptions& o) {
   HardwareLimitsData l;  // every field set here, from the run's options
@@ -79,7 +89,7 @@ StringSimulation::StringSimulation(const io::SimOptions& options, bool write_out
 
   // Deep space unless gravitygradient puts the rig on a circular orbit (gradient and shadow).
   rig_ = std::make_unique<StringRig>(
-      options, std::make_shared<SolarWindProvider>(wind_),
+      string_rig_params(options), std::make_shared<SolarWindProvider>(wind_),
       make_planet_environment(options.gravitygradient, options.gravitygradient_alt));
 
   // A missing default event file is fine; a named one must exist (io/event_script).
@@ -307,8 +317,7 @@ int StringSimulation::apply(const ActuatorsData& a) {
   if (a.gun_set) {
     // The rig clamps to the gun limits with the same rules as the C API (Table 2 codes).
     double current_A = a.gun_current_A, voltage_V = a.gun_voltage_V;
-    const int rig_code = rig_->set_gun_CV(current_A, voltage_V);
-    const int code = rig_code == kReelRejectedBadValue ? VES_EINVAL : rig_code;
+    const int code = rig_->set_gun_CV(current_A, voltage_V);
     clamped += code != VES_OK;
     if (flight_codes_.changed_to(flight_codes_.slot(FlightCodeMemory::kGunSlot, -1, true), code)) {
       const std::string what = "set_gun_CV(I=" + significant_digits_text(a.gun_current_A, 9) +
@@ -321,7 +330,7 @@ int StringSimulation::apply(const ActuatorsData& a) {
   }
   for (const CommandRecord& c : a.commands) {
     const RigAnswer answer = apply_to_rig(*rig_, nw, message_, c);
-    const int code = api_code(answer.code, c, nw);
+    const int code = answer.code;
     clamped += code != VES_OK;
     const int kind_slot =
         known_kind(c.kind) ? static_cast<int>(c.kind) : FlightCodeMemory::kUnknownKindSlot;
@@ -418,15 +427,15 @@ void StringSimulation::apply_command_event(const io::Event& e) {
   }
   // The same clamping path as a flight algorithm's commands (apply()), but a scripted command
   // always gets its own event below instead of the once-per-change flight events.
-  int code = kReelOk;
+  int code = command_code::kOk;
   if (gun) {
     double current_A = e.value[0], voltage_V = e.value[1];
     code = rig_->set_gun_CV(current_A, voltage_V);
   } else {
     code = apply_to_rig(*rig_, options_.Nw, message_, c).code;
   }
-  clamped_commands_ += code != kReelOk;
-  if (code != kReelOk)
+  clamped_commands_ += code != command_code::kOk;
+  if (code != command_code::kOk)
     record_event("clamped", e.command_text() + ": clamped or rejected by the hardware limits",
                  e.where());
 }

@@ -31,6 +31,9 @@ namespace ves::app {
 // The hardware limits a flight node is told (and the sim clamps to), from the run's options
 // (the engine takes the same values: io::SimOptions is a StringRigParams).
 HardwareLimitsData hardware_limits(const io::SimOptions& o);
+// The string engine's parameters: the options themselves (io::SimOptions is a StringRigParams)
+// with the sc_inertia text made a tensor. Throws std::invalid_argument naming the option.
+StringRigParams string_rig_params(const io::SimOptions& o);
 
 class StringSimulation final : public SimEngine {
  public:
