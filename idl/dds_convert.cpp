@@ -220,6 +220,8 @@ idl::Scene to_idl(const SceneData& in) {
   out.window_title(in.window_title);
   out.rcamera_m(in.rcamera_m);
   out.solar_wind_epoch_s(in.solar_wind_epoch_s);
+  out.record_frames(in.record_frames);
+  out.fog(in.fog);
   for (const auto& s : in.solar_wind_history) {
     idl::SolarWindSample o;
     o.time_s(s.time_s);
@@ -266,6 +268,8 @@ SceneData from_idl(const idl::Scene& in) {
   out.window_title = in.window_title();
   out.rcamera_m = in.rcamera_m();
   out.solar_wind_epoch_s = in.solar_wind_epoch_s();
+  out.record_frames = in.record_frames();
+  out.fog = in.fog();
   for (const auto& s : in.solar_wind_history())
     out.solar_wind_history.push_back({s.time_s(), s.density_m3(), s.speed_m_s(), s.filled()});
   for (const auto& s : in.thrust_history())

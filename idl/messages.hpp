@@ -200,6 +200,10 @@ struct SceneData {
   std::string window_title;       // vesSetWindowTitle; empty: "Virtual Electric Sail"
   double rcamera_m = 0;           // initial camera distance [m]; 0: fitted to the scene
   double solar_wind_epoch_s = 0;  // Unix time (UTC) of the solar wind at sim time 0 [s]
+  // What the sim's options (seed Table 1) ask of viewers; a viewer's own flag wins
+  // (docs/viewer.md). Defaults: the option registry's (tests/viewer_node checks).
+  bool record_frames = false;  // record every drawn frame as an image file
+  bool fog = true;             // depth fog in the 3-D view
   std::vector<SolarWindSampleData> solar_wind_history;
   std::vector<ThrustSampleData> thrust_history;
   std::vector<SceneBodyData> bodies;

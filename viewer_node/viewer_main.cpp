@@ -52,6 +52,7 @@ struct App {
   std::string title;
   std::uint64_t frames = 0;           // frames drawn
   std::uint64_t frames_recorded = 0;  // record_frames counter (files numbered from 1)
+  bool record_dir_ready = false;      // options.record_dir exists (created on first use)
   long frames_since_condition = -1;   // -1: the --exit-when condition has not held yet
   std::size_t keys_pressed = 0;       // --press-keys progress
   double first_scene_wall_s = -1;     // wall time of the first Scene [s]
@@ -68,6 +69,19 @@ struct App {
   double wall() const { return std::chrono::duration<double>(SteadyClock::now() - start).count(); }
 };
 App* g_app = nullptr;
+
+// Creates options.record_dir if it does not exist; false (and a message) if it cannot.
+bool ensure_record_dir(App& app) {
+  if (app.record_dir_ready) return true;
+  const std::string& dir = app.options.record_dir;
+  struct stat st {};
+  if (stat(dir.c_str(), &st) != 0 && mkdir(dir.c_str(), 0755) != 0) {
+    std::fprintf(stderr, "viewer_node: record_frames: cannot create directory '%s'\n", dir.c_str());
+    return false;
+  }
+  app.record_dir_ready = true;
+  return true;
+}
 
 void leave(int code) {
   if (g_app->leaving) return;
@@ -156,11 +170,17 @@ void display() {
   if (app.frames_since_condition >= 0) ++app.frames_since_condition;
   const bool last_frame = app.options.exit_after_frames > 0 &&
                           app.frames_since_condition >= app.options.exit_after_frames;
+  // record_frames from the command line or, without a flag there, from the latest Scene.
+  const bool record = app.model->record_frames();
+  if (record && !ensure_record_dir(app)) {
+    leave(4);
+    return;
+  }
   try {
-    if (!app.options.record_dir.empty() || (last_frame && !app.options.screenshot.empty())) {
+    if (record || (last_frame && !app.options.screenshot.empty())) {
       const auto image = ves::viewer::image_from_bottom_up(
           app.width, app.height, app.renderer->read_pixels(app.width, app.height));
-      if (!app.options.record_dir.empty())
+      if (record)
         ves::viewer::write_image(
             ves::viewer::frame_file_name(app.options.record_dir, ++app.frames_recorded,
                                          app.options.record_format),
@@ -299,6 +319,9 @@ void print_stats(const App& app) {
       app.model->fog() ? "on" : "off", app.model->help_visible() ? "on" : "off",
       app.model->deferred_keys_applied().c_str(), app.model->invalid_values(),
       app.model->link_state(wall) == ves::viewer::LinkState::kLost ? "lost" : "ok");
+  std::printf("viewer_node stats: record_frames %s, frames recorded %llu\n",
+              app.model->record_frames() ? "on" : "off",
+              static_cast<unsigned long long>(app.frames_recorded));
   std::fflush(stdout);
 }
 
@@ -319,15 +342,8 @@ int main(int argc, char** argv) {
     std::fputs(ves::viewer::viewer_usage().c_str(), stdout);
     return 0;
   }
-  if (!app.options.record_dir.empty()) {
-    struct stat st {};
-    if (stat(app.options.record_dir.c_str(), &st) != 0 &&
-        mkdir(app.options.record_dir.c_str(), 0755) != 0) {
-      std::fprintf(stderr, "viewer_node: --record-frames: cannot create directory '%s'\n",
-                   app.options.record_dir.c_str());
-      return 2;
-    }
-  }
+  // --record-frames DIR: a directory that cannot be made is a command-line error.
+  if (app.options.record_frames.value_or(false) && !ensure_record_dir(app)) return 2;
   const char* display_env = std::getenv("DISPLAY");
   if (display_env == nullptr || *display_env == '\0') {
     std::fprintf(stderr,
@@ -338,6 +354,7 @@ int main(int argc, char** argv) {
 
   ves::viewer::ModelConfig mc;
   mc.fog = app.options.fog;
+  mc.record_frames = app.options.record_frames;
   mc.show_help = app.options.show_help;
   mc.lost_after_s = app.options.lost_after_s;
   mc.camera_distance_m = app.options.camera_distance_m;

@@ -2,6 +2,7 @@
 #include "viewer_model.hpp"
 
 #include "io/key_bindings.hpp"
+#include "option_override.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -238,7 +239,9 @@ LocalAction route_special_key(SpecialKey key) {
 // ---- ViewerModel -----------------------------------------------------------------------------
 
 ViewerModel::ViewerModel(const ModelConfig& config)
-    : config_(config), show_help_(config.show_help), fog_(config.fog) {
+    : config_(config),
+      show_help_(config.show_help),
+      fog_(effective_option(config.fog, SceneData{}.fog)) {
   if (config_.camera_distance_m > 0) camera_.distance_m = config_.camera_distance_m;
 }
 
@@ -261,6 +264,9 @@ void ViewerModel::on_scene(const SceneSnapshot& scene, double wall_s) {
   kind_ = scene.data.bodies.empty() ? ModelKind::kStringRig : ModelKind::kBodies;
   invalid_values_ = count_invalid_values(scene.data);
   scene_radius_m_ = scene_radius(scene.data);
+  // A given --fog/--no-fog fixed fog_ at the start (key f may have toggled it since).
+  if (!config_.fog && last_scene_fog_ != scene.data.fog) fog_ = scene.data.fog;
+  last_scene_fog_ = scene.data.fog;
 
   dropped_history_ += solar_wind_.merge(scene.data.solar_wind_history);
   dropped_history_ += thrust_.merge(scene.data.thrust_history);
@@ -282,6 +288,10 @@ void ViewerModel::on_scene(const SceneSnapshot& scene, double wall_s) {
     reset_camera();
     camera_fitted_ = true;
   }
+}
+
+bool ViewerModel::record_frames() const {
+  return effective_option(config_.record_frames, scene_.data.record_frames);
 }
 
 void ViewerModel::on_writers_matched(int matched, double wall_s) {

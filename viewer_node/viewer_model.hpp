@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -109,7 +110,10 @@ struct ModelConfig {
   double key_answer_timeout_s = 1.0;   // a deferred key applies locally after this (wall) [s]
   double fixed_panel_half_span_s = 0;  // > 0: fixed half-width of the history panels [s]
   double history_keep_factor = 4.0;    // keep history back to now - factor * half span
-  bool fog = true;                     // seed Table 1: fog = true
+  // The viewer's own --fog / --no-fog and --record-frames / --no-record-frames; std::nullopt:
+  // not given, so the Scene's fog and record_frames decide (option_override.hpp).
+  std::optional<bool> fog;
+  std::optional<bool> record_frames;
   bool show_help = false;
   double camera_distance_m = 0;  // > 0 overrides rcamera / the fit
 };
@@ -147,7 +151,12 @@ class ViewerModel {
   Camera& camera() { return camera_; }
   const Camera& camera() const { return camera_; }
   bool help_visible() const { return show_help_; }
+  // Fog: the viewer's flag if given, else the Scene's fog (SceneData{}.fog before the first
+  // Scene), applied at the first Scene and whenever the Scene's value changes, so a toggle with
+  // key f stays until the sim asks for something else.
   bool fog() const { return fog_; }
+  // Record this frame: the viewer's flag if given, else the latest Scene's record_frames.
+  bool record_frames() const;
   bool quit_requested() const { return quit_; }
   std::string window_title() const;
 
@@ -184,6 +193,7 @@ class ViewerModel {
   Camera camera_;
   bool show_help_ = false;
   bool fog_ = true;
+  std::optional<bool> last_scene_fog_;  // the fog of the previous Scene (nullopt: none yet)
   bool quit_ = false;
   double last_scene_wall_s_ = 0;
   bool ever_matched_ = false;

@@ -45,10 +45,15 @@ std::string viewer_usage() {
          dds::dds_options_usage() +
          "  --demo rig|lua         draw a built-in demo scene (70-tether rig or a 12-tether Lua\n"
          "                         model) without DDS\n"
-         "  --fog | --no-fog       depth fog in the 3-D view (Table 1 fog, default on; key f)\n"
+         "  --fog | --no-fog       depth fog in the 3-D view (Table 1 fog; key f). Without\n"
+         "                         either, the sim's fog option (in the Scene) decides\n"
          "  --record-frames DIR    record_frames: write every drawn frame to\n"
          "                         DIR/frame_NNNNNN.png (numbered from 1)\n"
-         "  --record-format png|ppm  file format of --record-frames (default png)\n"
+         "  --no-record-frames     never record. Without either, the sim's record_frames\n"
+         "                         option (in the Scene) decides; its frames go to ./" +
+         std::string(kDefaultRecordDir) +
+         "/\n"
+         "  --record-format png|ppm  file format of the recorded frames (default png)\n"
          "  --screenshot FILE      write the last drawn frame to FILE (.png or .ppm) at exit\n"
          "  --exit-after N         exit after N frames drawn once --exit-when holds\n"
          "  --exit-when start|scene|lost  (default scene: the first Scene arrived; lost: the\n"
@@ -94,6 +99,9 @@ ViewerOptions parse_viewer_options(const std::vector<std::string>& args) {
     } else if (a == "--record-frames") {
       o.record_dir = value();
       if (o.record_dir.empty()) bad(a, "", "must name a directory");
+      o.record_frames = true;
+    } else if (a == "--no-record-frames") {
+      o.record_frames = false;
     } else if (a == "--record-format") {
       o.record_format = value();
       if (o.record_format != "png" && o.record_format != "ppm")

@@ -2,6 +2,7 @@
 // naming the option, the value and why.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,15 +12,22 @@ namespace ves::viewer {
 
 enum class ExitWhen { kStart, kScene, kLost };
 
+// Where frames go when the Scene asks for record_frames and no --record-frames DIR was given
+// (relative to the viewer's working directory).
+inline constexpr const char* kDefaultRecordDir = "frames";
+
 struct ViewerOptions {
   bool help = false;
-  dds::DdsConfig dds;                 // --domain_id, --partition, --dds_profile, --qos_file
-  std::string demo;                   // "", "rig" or "lua": draw a built-in scene without DDS
-  bool fog = true;                    // seed Table 1 fog (--fog / --no-fog)
-  std::string record_dir;             // record_frames: every frame to DIR/frame_NNNNNN.<format>
-  std::string record_format = "png";  // png | ppm
-  std::string screenshot;             // last frame to this file (.png/.ppm) at exit
-  long exit_after_frames = -1;        // exit after N frames once exit_when holds; -1: never
+  dds::DdsConfig dds;  // --domain_id, --partition, --dds_profile, --qos_file
+  std::string demo;    // "", "rig" or "lua": draw a built-in scene without DDS
+  // Seed Table 1 options that the Scene also carries; std::nullopt: not given, so the Scene's
+  // value decides (option_override.hpp).
+  std::optional<bool> fog;            // --fog (true) / --no-fog (false)
+  std::optional<bool> record_frames;  // --record-frames DIR (true) / --no-record-frames (false)
+  std::string record_dir = kDefaultRecordDir;  // frames go to DIR/frame_NNNNNN.<format>
+  std::string record_format = "png";           // png | ppm
+  std::string screenshot;                      // last frame to this file (.png/.ppm) at exit
+  long exit_after_frames = -1;  // exit after N frames once exit_when holds; -1: never
   ExitWhen exit_when = ExitWhen::kScene;
   double timeout_s = 0;  // > 0: give up after this long (exit code 3)
   int width = 1024, height = 768;

@@ -287,6 +287,8 @@ SceneData BodiesSimulation::scene(std::uint64_t tick) {
   sc.info = ctx.info_string;
   sc.window_title = ctx.window_title;
   sc.rcamera_m = eng.params().rcamera_m;
+  sc.record_frames = o_.record_frames;  // for viewers (docs/viewer.md)
+  sc.fog = o_.fog;
   if (ctx.solar_wind) {
     const Vec3 v =
         ctx.solar_wind->sample(eng.params().solarwind_startepoch + eng.time()).velocity_m_s;

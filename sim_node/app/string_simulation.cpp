@@ -588,6 +588,8 @@ SceneData StringSimulation::scene(std::uint64_t tick) {
   sc.solar_wind_epoch_s =
       60.0 * static_cast<double>(solar_wind_start_minute(options_.yyyymmdd, options_.hhmm));
   sc.message = message_;
+  sc.record_frames = options_.record_frames;  // for viewers (docs/viewer.md)
+  sc.fog = options_.fog;
   // Solar wind history: +-3 h around now at 1-min resolution (the viewer's bottom panel).
   const double span_s = 3 * 3600.0;
   for (double t = std::max(0.0, sc.time_s - span_s); t <= sc.time_s + span_s; t += 60.0) {

@@ -2,7 +2,8 @@
 // Sensors.flight_state_requested, Actuators.has_state_hook / flight_state, HardwareLimits.run_id /
 // restore_flight_state survive plain struct -> IDL type -> CDR bytes -> IDL type -> plain struct
 // unchanged; a blob over 16 MiB is refused with an error naming the field, in both directions;
-// a hostile CDR sample claiming a huge blob is refused by the deserializer.
+// a hostile CDR sample claiming a huge blob is refused by the deserializer. A Scene, with what
+// the sim's options ask of viewers (record_frames, fog), survives the same round trip.
 #include <gtest/gtest.h>
 
 #include <fastdds/rtps/common/SerializedPayload.h>
@@ -138,6 +139,85 @@ TEST(DdsConvert, AStateOver16MiBIsRefusedNamingTheField) {
   ves::HardwareLimitsData plain_limits;
   plain_limits.restore_flight_state.assign(limit + 1, 1);
   EXPECT_NE(error_of([&] { ves::dds::to_idl(plain_limits); }), "");
+}
+
+// A Scene with every field set to a value of its own.
+ves::SceneData full_scene(bool record_frames, bool fog) {
+  ves::SceneData s;
+  s.tick = 123456789012ULL;
+  s.time_s = 10800.5;
+  s.spin_period_s = 2499.25;
+  s.tethers = {{{0, 0, 0}, {1, 2, 3}}, {{0, 0, 0}, {-4, 5, -6}, {7, -8, 9}}};
+  s.remote_units_m = {{1, 2, 3}, {-4, 5, -6}};
+  s.auxtethers = {{{1, 2, 3}, {-4, 5, -6}}};
+  s.extratethers = {{{1, 1, 1}, {2, 2, 2}, {3, 3, 3}}};
+  s.spacecraft_m = {0.5, -0.25, 0.125};
+  s.wind_direction = {0.6, 0.8, 0};
+  s.delta_v_m_s = {1e-3, -2e-3, 3e-3};
+  s.gun_voltage_V = 2e4;
+  s.potdrops_V = {1.5, -2.5};
+  s.info = "info";
+  s.message = "message\nline 2";
+  s.window_title = "title";
+  s.rcamera_m = 7000;
+  s.solar_wind_epoch_s = 1577836800;
+  s.record_frames = record_frames;
+  s.fog = fog;
+  s.solar_wind_history = {{10, 5e6, 4e5, false}, {70, 6e6, 4.5e5, true}};
+  s.thrust_history = {{10, 1e-3, 2e4}, {20, 2e-3, 1e4}};
+  ves::SceneBodyData b;
+  b.type = "box";
+  b.position_m = {1, 2, 3};
+  b.size_m = {0.1, 0.2, 0.3};
+  b.colour_rgb = {0.2, 0.9, 0.3};
+  b.attitude_q = {0.5, 0.5, 0.5, 0.5};
+  s.bodies = {b};
+  return s;
+}
+
+TEST(DdsConvert, SceneCarriesEveryFieldAndWhatTheSimAsksOfViewers) {
+  for (const bool record_frames : {false, true}) {
+    for (const bool fog : {false, true}) {
+      const ves::SceneData in = full_scene(record_frames, fog);
+      const ves::SceneData out =
+          ves::dds::from_idl(wire_round_trip<ves::idl::ScenePubSubType>(ves::dds::to_idl(in)));
+      EXPECT_EQ(out.record_frames, record_frames);
+      EXPECT_EQ(out.fog, fog);
+      EXPECT_EQ(out.tick, in.tick);
+      EXPECT_EQ(out.time_s, in.time_s);
+      EXPECT_EQ(out.spin_period_s, in.spin_period_s);
+      EXPECT_EQ(out.tethers, in.tethers);
+      EXPECT_EQ(out.remote_units_m, in.remote_units_m);
+      EXPECT_EQ(out.auxtethers, in.auxtethers);
+      EXPECT_EQ(out.extratethers, in.extratethers);
+      EXPECT_EQ(out.spacecraft_m, in.spacecraft_m);
+      EXPECT_EQ(out.wind_direction, in.wind_direction);
+      EXPECT_EQ(out.delta_v_m_s, in.delta_v_m_s);
+      EXPECT_EQ(out.gun_voltage_V, in.gun_voltage_V);
+      EXPECT_EQ(out.potdrops_V, in.potdrops_V);
+      EXPECT_EQ(out.info, in.info);
+      EXPECT_EQ(out.message, in.message);
+      EXPECT_EQ(out.window_title, in.window_title);
+      EXPECT_EQ(out.rcamera_m, in.rcamera_m);
+      EXPECT_EQ(out.solar_wind_epoch_s, in.solar_wind_epoch_s);
+      ASSERT_EQ(out.solar_wind_history.size(), 2u);
+      EXPECT_EQ(out.solar_wind_history[1].time_s, 70);
+      EXPECT_EQ(out.solar_wind_history[1].density_m3, 6e6);
+      EXPECT_EQ(out.solar_wind_history[1].speed_m_s, 4.5e5);
+      EXPECT_TRUE(out.solar_wind_history[1].filled);
+      EXPECT_FALSE(out.solar_wind_history[0].filled);
+      ASSERT_EQ(out.thrust_history.size(), 2u);
+      EXPECT_EQ(out.thrust_history[1].time_s, 20);
+      EXPECT_EQ(out.thrust_history[1].thrust_N, 2e-3);
+      EXPECT_EQ(out.thrust_history[1].gun_voltage_V, 1e4);
+      ASSERT_EQ(out.bodies.size(), 1u);
+      EXPECT_EQ(out.bodies[0].type, "box");
+      EXPECT_EQ(out.bodies[0].position_m, in.bodies[0].position_m);
+      EXPECT_EQ(out.bodies[0].size_m, in.bodies[0].size_m);
+      EXPECT_EQ(out.bodies[0].colour_rgb, in.bodies[0].colour_rgb);
+      EXPECT_EQ(out.bodies[0].attitude_q, in.bodies[0].attitude_q);
+    }
+  }
 }
 
 // The CDR length of a sequence<octet> that ends the sample, located by its contents.

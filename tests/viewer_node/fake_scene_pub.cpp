@@ -10,6 +10,8 @@
 //   --sim-speed X               sim seconds per wall second (default 60 rig, 1 lua)
 //   --handle-keys KEYS          keys the fake "script"/sim uses (default "dxXyY0ik")
 //   --incremental               send only history samples newer than the last Scene
+//   --record-frames on|off      the Scene's record_frames (the sim option; default off)
+//   --fog on|off                the Scene's fog (the sim option; default on)
 // Prints "request KEY" for every UserRequest, and at exit "published N" and the mean/max time of
 // one Scene write (what publishing costs the sim, with and without viewers attached).
 #include <unistd.h>
@@ -49,6 +51,13 @@ int main(int argc, char** argv) {
   double rate_hz = 10, duration_s = 0, sim_speed = -1;
   std::string handled_keys = "dxXyY0ik";
   bool incremental = false;
+  const ves::SceneData defaults;
+  bool record_frames = defaults.record_frames, fog = defaults.fog;
+  auto on_off = [](const std::string& v, bool& out) {
+    if (v != "on" && v != "off") return false;
+    out = v == "on";
+    return true;
+  };
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
@@ -68,6 +77,10 @@ int main(int argc, char** argv) {
       handled_keys = argv[++i];
     else if (a == "--incremental")
       incremental = true;
+    else if (a == "--record-frames" && has_value && on_off(argv[i + 1], record_frames))
+      ++i;
+    else if (a == "--fog" && has_value && on_off(argv[i + 1], fog))
+      ++i;
     else
       return usage(("unknown or incomplete option '" + a + "'").c_str());
   }
@@ -116,6 +129,8 @@ int main(int argc, char** argv) {
     rig.nan_points = scene == "nan";
     ves::viewer::SceneSnapshot snap = scene == "lua" ? ves::viewer::make_lua_scene({}, sim_t)
                                                      : ves::viewer::make_rig_scene(rig, sim_t);
+    snap.data.record_frames = record_frames;
+    snap.data.fog = fog;
     if (!mode_line.empty()) snap.data.info += "\nkeys used by the sim: " + mode_line;
     if (incremental) {
       auto& h = snap.data.solar_wind_history;

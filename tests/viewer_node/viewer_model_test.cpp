@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -13,6 +14,7 @@
 #include "hud_layout.hpp"
 #include "image_file.hpp"
 #include "io/options.hpp"
+#include "option_override.hpp"
 #include "viewer_model.hpp"
 #include "viewer_options.hpp"
 
@@ -384,7 +386,8 @@ TEST(ViewerOptions, ParsesEveryOption) {
                                                 "always"});
   EXPECT_EQ(o.dds.domain_id, 17);
   EXPECT_EQ(o.dds.partition, "p1");
-  EXPECT_FALSE(o.fog);
+  EXPECT_EQ(o.fog, std::optional<bool>(false));
+  EXPECT_EQ(o.record_frames, std::optional<bool>(true));
   EXPECT_EQ(o.record_dir, "dir");
   EXPECT_EQ(o.record_format, "ppm");
   EXPECT_EQ(o.screenshot, "a.png");
@@ -398,8 +401,30 @@ TEST(ViewerOptions, ParsesEveryOption) {
   EXPECT_EQ(o.demo, "lua");
   EXPECT_TRUE(o.redraw_always);
   EXPECT_FALSE(parse_viewer_options({}).redraw_always);
-  EXPECT_TRUE(parse_viewer_options({}).fog);  // Table 1: fog = true
   EXPECT_TRUE(parse_viewer_options({"--help"}).help);
+}
+
+// --fog/--no-fog and --record-frames/--no-record-frames: given (on or off) or not given, when the
+// Scene decides; the last one given wins.
+TEST(ViewerOptions, FogAndRecordFramesKnowWhetherTheyWereGiven) {
+  const ViewerOptions none = parse_viewer_options({});
+  EXPECT_EQ(none.fog, std::nullopt);
+  EXPECT_EQ(none.record_frames, std::nullopt);
+  EXPECT_EQ(none.record_dir, kDefaultRecordDir);
+  EXPECT_EQ(parse_viewer_options({"--fog"}).fog, std::optional<bool>(true));
+  EXPECT_EQ(parse_viewer_options({"--no-fog"}).fog, std::optional<bool>(false));
+  EXPECT_EQ(parse_viewer_options({"--no-fog", "--fog"}).fog, std::optional<bool>(true));
+  const ViewerOptions off = parse_viewer_options({"--no-record-frames"});
+  EXPECT_EQ(off.record_frames, std::optional<bool>(false));
+  EXPECT_EQ(off.record_dir, kDefaultRecordDir);
+  const ViewerOptions on_then_off =
+      parse_viewer_options({"--record-frames", "d", "--no-record-frames"});
+  EXPECT_EQ(on_then_off.record_frames, std::optional<bool>(false));
+  EXPECT_EQ(parse_viewer_options({"--no-record-frames", "--record-frames", "d"}).record_frames,
+            std::optional<bool>(true));
+  const std::string usage = viewer_usage();
+  EXPECT_NE(usage.find("--no-record-frames"), std::string::npos);
+  EXPECT_NE(usage.find(std::string("./") + kDefaultRecordDir + "/"), std::string::npos);
 }
 
 // The DDS options in sim_node's spelling, and the earlier viewer spellings as aliases.
@@ -439,10 +464,96 @@ TEST(ViewerOptions, DdsOptionsInSimNodeSpellingAndAliases) {
   EXPECT_NE(usage.find("--qos_file FILE"), std::string::npos);
 }
 
-// The viewer implements the seed's Table 1 option fog; its default is the registry's.
+// The seed's Table 1 options fog and record_frames: the Scene's defaults (what a viewer uses
+// before the first Scene) are the option registry's.
 TEST(ViewerOptions, Table1DefaultsAreTheOptionRegistrys) {
-  EXPECT_EQ(parse_viewer_options({}).fog, io::Options().get<bool>("fog"));
-  EXPECT_EQ(ModelConfig{}.fog, io::Options().get<bool>("fog"));
+  const io::Options registry;
+  EXPECT_EQ(SceneData{}.fog, registry.get<bool>("fog"));
+  EXPECT_EQ(SceneData{}.record_frames, registry.get<bool>("record_frames"));
+  const ViewerModel m;
+  EXPECT_EQ(m.fog(), registry.get<bool>("fog"));
+  EXPECT_EQ(m.record_frames(), registry.get<bool>("record_frames"));
+}
+
+// ---- options forwarded by the Scene (option_override.hpp) --------------------------------------
+
+TEST(SceneOptions, AGivenViewerFlagWinsElseTheSceneDecides) {
+  for (const bool scene : {false, true}) {
+    EXPECT_EQ(effective_option(std::nullopt, scene), scene);
+    EXPECT_TRUE(effective_option(true, scene));
+    EXPECT_FALSE(effective_option(false, scene));
+  }
+}
+
+TEST(SceneOptions, ModelFogAndRecordingFollowTheRule) {
+  const std::optional<bool> flags[] = {std::nullopt, true, false};
+  for (const bool scene_says : {false, true}) {
+    for (const auto& flag : flags) {
+      const std::string tag = std::string("scene ") + (scene_says ? "on" : "off") + ", flag " +
+                              (flag ? (*flag ? "on" : "off") : "unset");
+      ModelConfig c;
+      c.fog = flag;
+      c.record_frames = flag;
+      ViewerModel m(c);
+      SceneSnapshot s = rig_at(0);
+      s.data.fog = scene_says;
+      s.data.record_frames = scene_says;
+      m.on_scene(s, 0);
+      const bool expected = flag ? *flag : scene_says;
+      EXPECT_EQ(m.fog(), expected) << tag;
+      EXPECT_EQ(m.record_frames(), expected) << tag;
+    }
+  }
+}
+
+TEST(SceneOptions, RecordingBeforeTheFirstSceneOnlyWhenGiven) {
+  EXPECT_FALSE(ViewerModel().record_frames());
+  ModelConfig on;
+  on.record_frames = true;
+  EXPECT_TRUE(ViewerModel(on).record_frames());
+  // The sim stops asking (a restarted run with other options): recording stops.
+  ViewerModel m;
+  SceneSnapshot s = rig_at(0);
+  s.data.record_frames = true;
+  m.on_scene(s, 0);
+  EXPECT_TRUE(m.record_frames());
+  s.data.record_frames = false;
+  m.on_scene(s, 1);
+  EXPECT_FALSE(m.record_frames());
+}
+
+TEST(SceneOptions, KeyFTogglesUntilTheScenesFogChanges) {
+  ViewerModel m;
+  m.on_writers_matched(1, 0);
+  SceneSnapshot s = rig_at(0);
+  s.data.fog = false;
+  m.on_scene(s, 0);
+  EXPECT_FALSE(m.fog());
+  m.press_key('f', 0.1);  // string rig: local at once
+  EXPECT_TRUE(m.fog());
+  m.on_scene(s, 0.2);  // the same fog again: the key's choice stays
+  EXPECT_TRUE(m.fog());
+  s.data.fog = true;
+  m.on_scene(s, 0.3);
+  m.press_key('f', 0.4);
+  EXPECT_FALSE(m.fog());
+  s.data.fog = false;  // the sim asks for something else: it applies
+  m.on_scene(s, 0.5);
+  s.data.fog = true;
+  m.on_scene(s, 0.6);
+  EXPECT_TRUE(m.fog());
+  // A given flag: the Scene never changes the fog, the key still does.
+  ModelConfig c;
+  c.fog = false;
+  ViewerModel g(c);
+  g.on_writers_matched(1, 0);
+  g.on_scene(s, 0);
+  EXPECT_FALSE(g.fog());
+  g.press_key('f', 0.1);
+  EXPECT_TRUE(g.fog());
+  s.data.fog = false;
+  g.on_scene(s, 0.2);
+  EXPECT_TRUE(g.fog());
 }
 
 TEST(ViewerOptions, BadValuesNameOptionAndValue) {

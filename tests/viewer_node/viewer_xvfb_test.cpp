@@ -26,6 +26,7 @@
 #include "hud_layout.hpp"
 #include "image_file.hpp"
 #include "viewer_colours.hpp"
+#include "viewer_options.hpp"
 
 namespace ves::viewer {
 namespace {
@@ -58,11 +59,13 @@ struct Child {
   int status = -1;
   bool exited = false;
 
+  // `cwd`: the child's working directory ("" = this process's).
   void start(const std::vector<std::string>& argv, const std::string& log_path,
-             const std::vector<std::string>& env = {}) {
+             const std::vector<std::string>& env = {}, const std::string& cwd = "") {
     log = log_path;
     pid = fork();
     if (pid == 0) {
+      if (!cwd.empty() && chdir(cwd.c_str()) != 0) _exit(126);
       const int fd = open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       if (fd >= 0) {
         dup2(fd, 1);
@@ -209,16 +212,17 @@ class ViewerXvfb : public ::testing::Test {
     argv.insert(argv.end(), extra.begin(), extra.end());
     pub_.start(argv, path("pub_" + std::to_string(domain) + ".log"));
   }
-  // Runs viewer_node to completion; returns its exit code, output in `out`.
+  // Runs viewer_node to completion (in working directory `cwd`, "" = ours); returns its exit
+  // code, output in `out`.
   int run_viewer(int domain, const std::vector<std::string>& extra, std::string* out,
-                 double timeout_s = 60) {
+                 double timeout_s = 60, const std::string& cwd = "") {
     std::vector<std::string> argv = {VIEWER_NODE,   "--domain",  std::to_string(domain),
                                      "--partition", partition(), "--timeout",
                                      "40",          "--stats"};
     argv.insert(argv.end(), extra.begin(), extra.end());
     Child viewer;
     viewer.start(argv, path("viewer_" + std::to_string(++runs_) + ".log"),
-                 {"DISPLAY=" + xvfb_.display});
+                 {"DISPLAY=" + xvfb_.display}, cwd);
     const bool ended = viewer.wait(timeout_s);
     if (out) *out = viewer.output();
     return ended ? viewer.exit_code() : -9;
@@ -484,6 +488,63 @@ TEST_F(ViewerXvfb, RecordFramesWritesNumberedImages) {
       << out;
   const Image png = read_image(frame_file_name(dir_png, 2, "png"));
   EXPECT_GT(count(png, layout_.view3d, colours::kScaleBox, 0.5), 400);
+}
+
+// The sim's record_frames reaches a viewer through the Scene: a viewer without recording flags
+// writes numbered frames to frames/ in its working directory; --no-record-frames wins.
+TEST_F(ViewerXvfb, SceneRecordFramesMakesAViewerWithoutFlagsRecord) {
+  start_publisher(220, {"--scene", "rig", "--record-frames", "on"});
+  const std::string cwd = path("record_cwd");
+  std::filesystem::create_directories(cwd);
+  std::string out;
+  ASSERT_EQ(run_viewer(220, {"--record-format", "ppm", "--exit-after", "3"}, &out, 60, cwd), 0)
+      << out;
+  EXPECT_NE(out.find("record_frames on, frames recorded 3"), std::string::npos) << out;
+  const std::string dir = cwd + "/" + kDefaultRecordDir;
+  for (int i = 1; i <= 3; ++i) {
+    const Image img = read_image(frame_file_name(dir, static_cast<std::uint64_t>(i), "ppm"));
+    EXPECT_EQ(img.width, kWidth);
+    EXPECT_GT(count(img, layout_.view3d, colours::kTether, 0.3), 1000) << i;
+  }
+  struct stat st {};
+  EXPECT_NE(stat(frame_file_name(dir, 4, "ppm").c_str(), &st), 0);  // only frames with a Scene
+
+  // The viewer's own flag says no: nothing is written, not even the directory.
+  const std::string cwd_off = path("record_off_cwd");
+  std::filesystem::create_directories(cwd_off);
+  ASSERT_EQ(run_viewer(220, {"--no-record-frames", "--exit-after", "3"}, &out, 60, cwd_off), 0)
+      << out;
+  EXPECT_NE(out.find("record_frames off, frames recorded 0"), std::string::npos) << out;
+  EXPECT_FALSE(std::filesystem::exists(cwd_off + "/" + kDefaultRecordDir));
+}
+
+// The sim's fog reaches a viewer through the Scene: without --fog/--no-fog the Scene decides
+// (the picture changes with it), with --fog the flag wins.
+TEST_F(ViewerXvfb, SceneFogDecidesUnlessTheViewerFlagIsGiven) {
+  const std::string off = path("scene_fog_off.ppm"), forced = path("flag_fog_on.ppm"),
+                    on = path("scene_fog_on.ppm");
+  std::string out;
+  start_publisher(221, {"--scene", "rig", "--fog", "off"});
+  ASSERT_EQ(run_viewer(221, {"--screenshot", off, "--exit-after", "3"}, &out), 0) << out;
+  EXPECT_NE(out.find("fog off"), std::string::npos) << out;
+  ASSERT_EQ(run_viewer(221, {"--fog", "--screenshot", forced, "--exit-after", "3"}, &out), 0)
+      << out;
+  EXPECT_NE(out.find("fog on"), std::string::npos) << out;
+  pub_.stop();
+  start_publisher(221, {"--scene", "rig", "--fog", "on"});
+  ASSERT_EQ(run_viewer(221, {"--screenshot", on, "--exit-after", "3"}, &out), 0) << out;
+  EXPECT_NE(out.find("fog on"), std::string::npos) << out;
+
+  // Fog fades the far side of the rig: fewer tether pixels at full brightness.
+  const Rect& view = layout_.view3d;
+  const int bright_off = count(read_image(off), view, colours::kTether, 0.9);
+  const int bright_forced = count(read_image(forced), view, colours::kTether, 0.9);
+  const int bright_on = count(read_image(on), view, colours::kTether, 0.9);
+  std::printf("full-brightness tether pixels: scene fog off %d, --fog %d, scene fog on %d\n",
+              bright_off, bright_forced, bright_on);
+  EXPECT_GT(bright_off, 3000);
+  EXPECT_LT(bright_on, 0.7 * bright_off);
+  EXPECT_LT(bright_forced, 0.7 * bright_off);
 }
 
 TEST_F(ViewerXvfb, CommandLineErrorsAndHelp) {
