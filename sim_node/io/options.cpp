@@ -105,7 +105,9 @@ std::vector<OptionSpec> build_registry() {
                    "angle about +z of the Sun-spacecraft frame",
                    t1));
   r.push_back(make("record_frames", &S::record_frames, "false", "",
-                   "Record all drawn frames in pixmap files", t1));
+                   "Record all drawn frames in pixmap files (forwarded to viewers through "
+                   "Scene)",
+                   t1));
   r.push_back(make("max_resistance", &S::max_resistance, "1e9", "Ohm",
                    "Max. resistance setting of the potentiometer of each tether", t1, ">= 0",
                    non_negative()));
@@ -120,7 +122,8 @@ std::vector<OptionSpec> build_registry() {
                    "Max. power limit of the electron gun", t1, ">= 0", non_negative()));
   r.push_back(make("circular_initial_auxtethers", &S::circular_initial_auxtethers, "true", "",
                    "Initialise auxiliary tethers as circular arcs instead of straight lines", t1));
-  r.push_back(make("fog", &S::fog, "true", "", "Use fog effect in rendering", t1));
+  r.push_back(make("fog", &S::fog, "true", "",
+                   "Use fog effect in rendering (forwarded to viewers through Scene)", t1));
   r.push_back(make("config", &S::config, "Vesvision.conf", "",
                    "Name of the configuration file (a missing default file is skipped; a file "
                    "named on the command line must exist)",

@@ -2,7 +2,7 @@
 #   viewer_model_test   the pure scene model, HUD geometry, image files, options, demo scenes
 #   viewer_xvfb_test    end to end under Xvfb + Mesa llvmpipe: fake_scene_pub -> viewer_node,
 #                       screenshots checked by pixel analysis (each test its own X server and
-#                       DDS domain 211..219)
+#                       DDS domain 211..221)
 add_executable(viewer_model_test viewer_model_test.cpp)
 # ves_io: the viewer's defaults of seed Table 1 options (fog) are checked against sim_node's
 # option registry.
