@@ -4,10 +4,12 @@
 #include <iostream>
 #include <sstream>
 
+#include "checkpoint.hpp"
 #include "engine_state_file.hpp"
 #include "flight_commands.hpp"
 #include "physics/bodies/model_error.hpp"
 #include "physics/common/number_text.hpp"
+#include "run_solar_wind.hpp"
 
 namespace ves::app {
 namespace {
@@ -58,17 +60,9 @@ BodiesSimulation::BodiesSimulation(const io::Options& options, const io::StateFi
                 << ") describes the string engine's rig; the Lua model ignores it\n";
   runner_ = std::make_unique<lua::ModelRunner>(std::cerr);
   // vesGetSolarWind samples the sim_node solar wind (realsw defaults to false for Lua models).
-  SolarWindOptions sw;
+  SolarWindOptions sw = run_solar_wind_options(o_);
   sw.realsw = options.is_default("realsw") ? false : o_.realsw;
-  sw.yyyymmdd = o_.yyyymmdd;
-  sw.hhmm = o_.hhmm;
-  sw.nSW_m3 = o_.nSW;
-  sw.vSW_m_s = o_.vSW;
-  sw.r_AU = o_.r_AU;
-  sw.swangle_deg = o_.SWangle;
-  sw.omni_dir = o_.omni_dir;
-  sw.fill_missing_years = o_.fill_missing_years;
-  sw.seed = static_cast<std::uint64_t>(o_.seed) + 1;
+  sw.duration_s = 0.0;  // the years present from the start (a Lua run's tmax may be unknown)
   runner_->context().solar_wind = make_solar_wind(sw);
   runner_->load_file(model_path_);
 
@@ -112,15 +106,7 @@ BodiesSimulation::BodiesSimulation(const io::Options& options, const io::StateFi
     bo.output_forces = split_list(o_.output_forces);
     bo.flush_every = o_.output_flush_every;
     if (!options.is_default("dt_output")) bo.output_interval_s = o_.dt_output;
-    if (restore) {
-      const std::vector<std::int64_t> at = restore->get_int64s("sim.output_int", {3});
-      io::TimeSeriesResume r;
-      r.records = static_cast<std::size_t>(at[0]);
-      r.csv_bytes = static_cast<std::uint64_t>(at[1]);
-      r.csv_fnv1a64 = static_cast<std::uint64_t>(at[2]);
-      r.last_time_s = restore->get_doubles("sim.output_real", {2})[0];
-      bo.resume = r;
-    }
+    if (restore) bo.resume = get_output_position(*restore);
     output_ = lua::make_body_output(runner_->lua(), runner_->engine(), bo);
     std::string base = o_.output;
     for (const char* ext : {".csv", ".nc"}) {
@@ -314,10 +300,8 @@ void BodiesSimulation::save_checkpoint(io::StateFileWriter& w) {
                         ctx.model_source);
   io::TimeSeriesResume out;
   if (output_) out = output_->writer->resume_point();
-  w.put_int64s("sim.output_int",
-               {static_cast<std::int64_t>(out.records), static_cast<std::int64_t>(out.csv_bytes),
-                static_cast<std::int64_t>(out.csv_fnv1a64)});
-  w.put_doubles("sim.output_real", {out.last_time_s, output_ ? output_->next_time_s : 0.0});
+  put_output_position(w, out);
+  w.put_doubles("sim.next_output", {output_ ? output_->next_time_s : 0.0});
   const io::UserRequestState& u = runner_->user_requests();
   w.put_int64s("sim.ints", {record_pending_ ? 1 : 0, u.damping_mode ? 1 : 0, u.turning_mode,
                             u.inclined_thrust_maximisation ? 1 : 0, u.tether0_cut ? 1 : 0,
@@ -339,7 +323,7 @@ void BodiesSimulation::restore_checkpoint(const io::StateFileReader& r) {
   u.inclined_thrust_maximisation = ints[3] != 0;
   u.tether0_cut = ints[4] != 0;
   script_.set_delivered_count(static_cast<std::size_t>(ints[5]));
-  if (output_) output_->next_time_s = r.get_doubles("sim.output_real", {2})[1];
+  if (output_) output_->next_time_s = r.get_doubles("sim.next_output", {1})[0];
 }
 
 void BodiesSimulation::finish() {

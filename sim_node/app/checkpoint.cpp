@@ -58,6 +58,23 @@ CheckpointRunPart read_run_part(const io::StateFileReader& r) {
   return run;
 }
 
+void put_output_position(io::StateFileWriter& w, const io::TimeSeriesResume& at) {
+  w.put_int64s("output.position",
+               {static_cast<std::int64_t>(at.records), static_cast<std::int64_t>(at.csv_bytes),
+                static_cast<std::int64_t>(at.csv_fnv1a64)});
+  w.put_doubles("output.last_time", {at.last_time_s});
+}
+
+io::TimeSeriesResume get_output_position(const io::StateFileReader& r) {
+  const std::vector<std::int64_t> at = r.get_int64s("output.position", {3});
+  io::TimeSeriesResume p;
+  p.records = static_cast<std::size_t>(at[0]);
+  p.csv_bytes = static_cast<std::uint64_t>(at[1]);
+  p.csv_fnv1a64 = static_cast<std::uint64_t>(at[2]);
+  p.last_time_s = r.get_doubles("output.last_time", {1})[0];
+  return p;
+}
+
 std::string options_text(const io::Options& options) {
   std::string text;
   for (const io::OptionSpec& spec : io::option_registry())

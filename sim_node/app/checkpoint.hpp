@@ -14,6 +14,7 @@
 
 #include "io/options.hpp"
 #include "io/state_file.hpp"
+#include "io/timeseries_writer.hpp"
 
 namespace ves::app {
 
@@ -41,6 +42,10 @@ void put_run_part(io::StateFileWriter& w, const CheckpointRunPart& run);
 // Throws io::StateFileError (kNotAStateFile) for a state file that is no run checkpoint, or
 // one of a newer version.
 CheckpointRunPart read_run_part(const io::StateFileReader& r);
+
+// Where an engine's time-series output stood (variables output.position, output.last_time).
+void put_output_position(io::StateFileWriter& w, const io::TimeSeriesResume& at);
+io::TimeSeriesResume get_output_position(const io::StateFileReader& r);
 
 // Every option as "name=value" lines, for put_run_part.
 std::string options_text(const io::Options& options);

@@ -369,8 +369,9 @@ int Pacer::run() {
     if (signalled && (!checkpointing() || flight_state_ready(k) || g_signals.load() > 1 ||
                       stop_after_checkpoint)) {
       exit_code_ = kExitInterrupted + g_signal_number.load();
-      sim_.note_event("interrupted", "run stopped by a signal", "sim_node");
+      // The checkpoint first: the restored run's events file must not hold this event.
       if (checkpointing() && flight_state_ready(k)) write_checkpoint(k, t_k);
+      sim_.note_event("interrupted", "run stopped by a signal", "sim_node");
       break;
     }
     if (signalled) stop_after_checkpoint = true;  // one more tick brings the flight state

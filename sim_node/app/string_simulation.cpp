@@ -6,12 +6,14 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "checkpoint.hpp"
 #include "environment/solar_wind_epoch.hpp"
 #include "environment/string_rig_environment.hpp"
 #include "flight_commands.hpp"
-#include "physics/common/number_text.hpp"
-#include "string_rig_checkpoint.hpp"
 #include "io/inertia_text.hpp"
+#include "physics/common/number_text.hpp"
+#include "run_solar_wind.hpp"
+#include "string_rig_checkpoint.hpp"
 #include "vesflight.h"
 
 namespace ves::app {
@@ -73,19 +75,7 @@ StringSimulation::StringSimulation(const io::SimOptions& options, bool write_out
       limits_(hardware_limits(options)),
       noise_rng_(static_cast<std::uint64_t>(options.seed) ^ 0x5eed5e45021ull),
       flight_codes_(options.Nw) {
-  SolarWindOptions sw;
-  sw.realsw = options.realsw;
-  sw.yyyymmdd = options.yyyymmdd;
-  sw.hhmm = options.hhmm;
-  sw.nSW_m3 = options.nSW;
-  sw.vSW_m_s = options.vSW;
-  sw.r_AU = options.r_AU;
-  sw.swangle_deg = options.SWangle;
-  sw.omni_dir = options.omni_dir;
-  sw.duration_s = options.tmax;
-  sw.fill_missing_years = options.fill_missing_years;
-  sw.seed = static_cast<std::uint64_t>(options.seed) + 1;
-  wind_ = make_solar_wind(sw);
+  wind_ = make_solar_wind(run_solar_wind_options(options));
 
   // Deep space unless gravitygradient puts the rig on a circular orbit (gradient and shadow).
   rig_ = std::make_unique<StringRig>(
@@ -157,15 +147,7 @@ StringSimulation::StringSimulation(const io::SimOptions& options, bool write_out
     to.attributes = {{"engine", "string"},
                      {"frame", "Sun-spacecraft: +x anti-sunward, +z ecliptic north"},
                      {"solar_wind", wind_->description()}};
-    if (restore) {
-      const std::vector<std::int64_t> at = restore->get_int64s("sim.output_int", {3});
-      io::TimeSeriesResume r;
-      r.records = static_cast<std::size_t>(at[0]);
-      r.csv_bytes = static_cast<std::uint64_t>(at[1]);
-      r.csv_fnv1a64 = static_cast<std::uint64_t>(at[2]);
-      r.last_time_s = restore->get_doubles("sim.output_real", {3})[0];
-      to.resume = r;
-    }
+    if (restore) to.resume = get_output_position(*restore);
     writer_ = std::make_unique<io::TimeSeriesWriter>(to, cols);
     events_ = EventLog(options.output + ".events.csv", restore);
   }
@@ -183,11 +165,9 @@ std::string StringSimulation::banner() const {
 void StringSimulation::save_checkpoint(io::StateFileWriter& w) {
   io::TimeSeriesResume out;
   if (writer_) out = writer_->resume_point();
-  w.put_int64s("sim.output_int",
-               {static_cast<std::int64_t>(out.records), static_cast<std::int64_t>(out.csv_bytes),
-                static_cast<std::int64_t>(out.csv_fnv1a64)});
+  put_output_position(w, out);
+  w.put_doubles("sim.output_times", {next_output_s_, last_record_s_});
   events_.save_checkpoint(w);
-  w.put_doubles("sim.output_real", {out.last_time_s, next_output_s_, last_record_s_});
   w.put_int64s("sim.ints",
                {static_cast<std::int64_t>(records_), record_pending_ ? 1 : 0, clamped_commands_,
                 requests_.damping_mode ? 1 : 0, requests_.turning_mode,
@@ -224,9 +204,9 @@ void StringSimulation::restore_checkpoint(const io::StateFileReader& r) {
   StringRigState state = rig_->state();
   get_rig_state(r, state);
   rig_->restore_state(state);
-  const std::vector<double> real = r.get_doubles("sim.output_real", {3});
-  next_output_s_ = real[1];
-  last_record_s_ = real[2];
+  const std::vector<double> times = r.get_doubles("sim.output_times", {2});
+  next_output_s_ = times[0];
+  last_record_s_ = times[1];
   records_ = static_cast<std::size_t>(ints[0]);
   record_pending_ = ints[1] != 0;
   clamped_commands_ = static_cast<int>(ints[2]);
