@@ -6,6 +6,7 @@
 
 #include "checkpoint.hpp"
 #include "engine_state_file.hpp"
+#include "exit_codes.hpp"
 #include "flight_commands.hpp"
 #include "physics/bodies/model_error.hpp"
 #include "physics/common/number_text.hpp"
@@ -216,7 +217,7 @@ void BodiesSimulation::blow_up(const std::string& what) {
     std::cerr << "vesvision: could not dump the last good state: " << d.what() << "\n";
   }
   events_.record(eng.time(), "blow_up", what, "bodies engine");
-  failure_status_ = 4;  // kExitBlowUp (pacer.hpp)
+  failure_status_ = kExitBlowUp;
 }
 
 void BodiesSimulation::advance_to(double t_end_s) {

@@ -14,18 +14,11 @@
 #include <string>
 #include <vector>
 
+#include "exit_codes.hpp"
 #include "io/options.hpp"
 #include "sim_engine.hpp"
 
 namespace ves::app {
-
-// Exit codes of sim_node.
-constexpr int kExitOk = 0;
-constexpr int kExitError = 1;
-constexpr int kExitUsage = 2;
-constexpr int kExitFlightLost = 3;     // lockstep with flight_lost_policy=stop
-constexpr int kExitBlowUp = 4;         // the bodies engine blew up (its last good state is dumped)
-constexpr int kExitInterrupted = 128;  // + the signal number (SIGINT 130, SIGTERM 143)
 
 // Where a restored run continues (from the checkpoint's run part); absent for a fresh run.
 struct PacerResume {
