@@ -89,8 +89,10 @@ BodiesSimulation::BodiesSimulation(const io::Options& options, const io::StateFi
   }
 
   // The event script and the `key` option; events that act on a Table 2 rig are refused.
-  script_ = io::with_events(io::load_event_script(o_.eventfile, !options.is_default("eventfile")),
-                            io::parse_key_option(o_.key));
+  script_ =
+      io::with_events(io::load_event_script(
+                          o_.eventfile, o_.eventfile != io::find_option("eventfile")->default_text),
+                      io::parse_key_option(o_.key));
   for (const io::Event& e : script_.events())
     if (!applies_to_bodies(e.kind))
       throw io::EventScriptError(e.file, e.line,

@@ -1,5 +1,8 @@
 #include "checkpoint.hpp"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
 #include <set>
 #include <sstream>
@@ -12,11 +15,16 @@ std::string checkpoint_path(const std::string& output_base, int generation) {
 }
 
 void rotate_checkpoints(const std::string& output_base, int keep) {
-  if (keep < 1) keep = 1;
+  if (keep < 2) return;  // the new file simply replaces the one there (an atomic rename)
   std::remove(checkpoint_path(output_base, keep - 1).c_str());
-  for (int g = keep - 2; g >= 0; --g)
+  for (int g = keep - 2; g >= 1; --g)
     std::rename(checkpoint_path(output_base, g).c_str(),
                 checkpoint_path(output_base, g + 1).c_str());
+  // Generation 0 is linked (not moved) to 1, so OUTPUT.checkpoint.nc exists at every moment
+  // until the new file replaces it.
+  const std::string newest = checkpoint_path(output_base, 0);
+  if (::link(newest.c_str(), checkpoint_path(output_base, 1).c_str()) != 0 && errno != ENOENT)
+    std::rename(newest.c_str(), checkpoint_path(output_base, 1).c_str());  // no hard links here
 }
 
 void put_run_part(io::StateFileWriter& w, const CheckpointRunPart& run) {
@@ -130,8 +138,7 @@ void adopt_checkpoint_options(io::Options& options, const std::string& text,
   if (!refused.empty())
     throw io::OptionError("cannot restore '" + checkpoint_file +
                           "' with changed options (they define the physics or the output "
-                          "files; only tmax, pacing, speed, progress, threads, the DDS and "
-                          "checkpoint options may change):" +
+                          "files; docs/checkpoints.md lists the options that may change):" +
                           refused);
 }
 

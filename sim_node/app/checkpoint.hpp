@@ -35,7 +35,9 @@ struct CheckpointRunPart {
 // OUTPUT.checkpoint.nc for generation 0 (the newest), OUTPUT.checkpoint.G.nc for older ones.
 std::string checkpoint_path(const std::string& output_base, int generation);
 // Shifts the kept files one generation older (the oldest beyond `keep` is removed), so that a
-// new checkpoint can be committed as generation 0. Each file stays whole at every moment.
+// new checkpoint can be committed as generation 0 (call it just before the new file's rename,
+// StateFileWriter::commit's before_rename). Each file stays whole at every moment, and
+// generation 0 is never missing: a run killed at any instant leaves a checkpoint to restore.
 void rotate_checkpoints(const std::string& output_base, int keep);
 
 void put_run_part(io::StateFileWriter& w, const CheckpointRunPart& run);

@@ -238,8 +238,7 @@ void Pacer::write_checkpoint(std::uint64_t k, double t_k) {
     io::StateFileWriter w(path);
     put_run_part(w, run);
     sim_.save_checkpoint(w);
-    rotate_checkpoints(o_.output, o_.checkpoint_keep);
-    w.commit();
+    w.commit([this] { rotate_checkpoints(o_.output, o_.checkpoint_keep); });
   }
   ++checkpoints_;
   const double took_s = wall_seconds(start);
@@ -375,8 +374,19 @@ int Pacer::run() {
       break;
     }
     if (signalled) stop_after_checkpoint = true;  // one more tick brings the flight state
-    if (checkpointing() && t_k >= next_checkpoint_s_ - eps && ticks_ > 0) write_checkpoint(k, t_k);
-    if (!sim_.handle_due_events(t_k)) break;  // a `stop` event
+    if (checkpointing() && t_k >= next_checkpoint_s_ - eps && ticks_ > 0) {
+      if (!flight_state_ready(k))
+        sim_.note_event("checkpoint_flight_state",
+                        "the flight node's state in this checkpoint is from tick " +
+                            std::to_string(flight_state_after_tick_) +
+                            " (it did not answer since): a restore continues from that state",
+                        "sim_node");
+      write_checkpoint(k, t_k);
+    }
+    if (!sim_.handle_due_events(t_k)) {  // a `stop` event ends the run here
+      if (checkpointing() && flight_state_ready(k)) write_checkpoint(k, t_k);
+      break;
+    }
     take_viewer_keys();
 
     // Real time: start tick k at its scheduled wall time (absolute schedule, no drift).

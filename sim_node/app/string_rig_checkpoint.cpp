@@ -212,9 +212,9 @@ void get_rig_state(const io::StateFileReader& r, StringRigState& s) {
   s.step_count = ints[0];
   s.phase_tether = static_cast<int>(ints[1]);
   s.electric_dirty = static_cast<char>(ints[2]);
-  std::size_t k = 3;
+  std::size_t next_int = 3;
   for (std::vector<char>* a : {&s.root_attached, &s.thrust_scalar_mode})
-    for (char& c : *a) c = static_cast<char>(ints[k++]);
+    for (char& c : *a) c = static_cast<char>(ints[next_int++]);
 
   const std::vector<double> reel_d = r.get_doubles("rig.reel_real", {s.reels.size(), kReelDoubles});
   const std::vector<std::int64_t> reel_i =

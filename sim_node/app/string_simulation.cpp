@@ -83,9 +83,10 @@ StringSimulation::StringSimulation(const io::SimOptions& options, bool write_out
       make_planet_environment(options.gravitygradient, options.gravitygradient_alt));
 
   // A missing default event file is fine; a named one must exist (io/event_script).
-  script_ =
-      io::with_events(io::load_event_script(options.eventfile, options.eventfile != "SDF.ves"),
-                      io::parse_key_option(options.key));
+  script_ = io::with_events(
+      io::load_event_script(options.eventfile,
+                            options.eventfile != io::find_option("eventfile")->default_text),
+      io::parse_key_option(options.key));
   script_.check_tether_indices(options.Nw);
 
   if (write_outputs) {

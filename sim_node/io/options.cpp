@@ -12,9 +12,9 @@
 #include <system_error>
 #include <type_traits>
 
+#include "io/inertia_text.hpp"
 #include "io/nearest_name.hpp"
 #include "physics/common/number_text.hpp"
-#include "io/inertia_text.hpp"
 
 namespace ves::io {
 
@@ -433,9 +433,9 @@ std::vector<OptionSpec> build_registry() {
                    "...",
                    cp, ">= 1", int_in_range(1, 1000)));
   r.push_back(make("restore", &S::restore, "", "",
-                   "Continue the run of this checkpoint file (its options are taken over; only "
-                   "tmax, pacing, speed, progress, threads, the DDS and checkpoint options may "
-                   "differ); the outputs are continued in place",
+                   "Continue the run of this checkpoint file: its options are taken over (those "
+                   "that define the physics or the files may not differ, docs/checkpoints.md); "
+                   "the outputs are continued in place",
                    cp));
 
   // Added: bodies engine (Lua models).

@@ -60,7 +60,7 @@ struct SimOptions : StringRigParams {
   // --- Added by vesvision for the later issues (docs/options.md) ----------------------------
   // sc_inertia: the option's text; StringSimulation turns it into StringRigParams::sc_inertia
   // (a tensor), so this field's name differs from the option's.
-  std::string sc_inertia_text;  // [kg m^2] spacecraft inertia tensor text ("": uniform sphere)
+  std::string sc_inertia_text;     // [kg m^2] spacecraft inertia tensor text ("": uniform sphere)
   std::string omni_dir;            // folder of the OMNI yearly files ("" -> $VES_OMNI_DIR, ...)
   bool fill_missing_years{};       // continue past the data with synthetic wind
   double dt_output{};              // [s] interval of the time-series output

@@ -243,8 +243,24 @@ void StateFileWriter::put_string(const std::string& name, const std::string& val
   hash_content(name, NC_STRING, {}, value.data(), value.size());
 }
 
+void StateFileWriter::note_attribute(const std::string& name, int nc_type, const void* data,
+                                     std::size_t n) {
+  attributes_[name] = {nc_type, std::string(static_cast<const char*>(data), n)};
+}
+
+namespace {
+// The attributes' part of the content checksum: name, type and bytes, in name order.
+std::uint64_t hash_attributes(std::uint64_t h,
+                              const std::map<std::string, std::pair<int, std::string>>& attrs) {
+  for (const auto& [name, value] : attrs)
+    h = hash_variable(h, name, value.first, {}, value.second.data(), value.second.size());
+  return h;
+}
+}  // namespace
+
 void StateFileWriter::put_attribute(const std::string& name, double value) {
   check_open("put_attribute");
+  note_attribute(name, NC_DOUBLE, &value, sizeof value);
   if (!valid_name(name))
     throw StateFileError(Kind::kBadArgument, "StateFileWriter: bad attribute name '" + name + "'");
   check(nc_put_att_double(ncid_, NC_GLOBAL, name.c_str(), NC_DOUBLE, 1, &value),
@@ -256,6 +272,7 @@ void StateFileWriter::put_attribute(const std::string& name, std::int64_t value)
   if (!valid_name(name))
     throw StateFileError(Kind::kBadArgument, "StateFileWriter: bad attribute name '" + name + "'");
   const long long v = value;
+  note_attribute(name, NC_INT64, &v, sizeof v);
   check(nc_put_att_longlong(ncid_, NC_GLOBAL, name.c_str(), NC_INT64, 1, &v),
         "nc_put_att_longlong(" + name + ")");
 }
@@ -264,13 +281,14 @@ void StateFileWriter::put_attribute(const std::string& name, const std::string& 
   check_open("put_attribute");
   if (!valid_name(name))
     throw StateFileError(Kind::kBadArgument, "StateFileWriter: bad attribute name '" + name + "'");
+  note_attribute(name, NC_CHAR, value.data(), value.size());
   check(nc_put_att_text(ncid_, NC_GLOBAL, name.c_str(), value.size(), value.c_str()),
         "nc_put_att_text(" + name + ")");
 }
 
-void StateFileWriter::commit() {
+void StateFileWriter::commit(const std::function<void()>& before_rename) {
   check_open("commit");
-  const long long hash = static_cast<long long>(content_hash_);
+  const long long hash = static_cast<long long>(hash_attributes(content_hash_, attributes_));
   check(nc_put_att_longlong(ncid_, NC_GLOBAL, kHashAttribute, NC_INT64, 1, &hash),
         "nc_put_att(checksum)");
   try {
@@ -316,6 +334,7 @@ void StateFileWriter::commit() {
     throw StateFileError(Kind::kWriteFailed, "StateFileWriter::commit: fsync '" + part_path_ +
                                                  "': " + std::strerror(err));
   }
+  if (before_rename) before_rename();
   if (std::rename(part_path_.c_str(), path_.c_str()) != 0) {
     const int err = errno;
     std::remove(part_path_.c_str());
@@ -367,7 +386,7 @@ StateFileReader::StateFileReader(std::string path) : path_(std::move(path)) {
                                                    "; this program reads up to version " +
                                                    std::to_string(kFormatVersion));
   }
-  if (version >= 2) {
+  if (has_attribute(kHashAttribute) || version >= 2) {
     try {
       verify_content_hash();
     } catch (...) {
@@ -417,6 +436,37 @@ void StateFileReader::verify_content_hash() const {
                                                "' has a type no vesvision state file uses");
     }
   }
+  // Global attributes other than the format marker, its version and the checksum itself.
+  int natts = 0;
+  check(nc_inq_natts(ncid_, &natts), "nc_inq_natts");
+  std::map<std::string, std::pair<int, std::string>> attrs;
+  for (int a = 0; a < natts; ++a) {
+    char name_buf[NC_MAX_NAME + 1] = {0};
+    check(nc_inq_attname(ncid_, NC_GLOBAL, a, name_buf), "nc_inq_attname");
+    const std::string name = name_buf;
+    if (name == kFormatAttribute || name == kVersionAttribute || name == kHashAttribute) continue;
+    nc_type type = NC_NAT;
+    std::size_t len = 0;
+    check(nc_inq_att(ncid_, NC_GLOBAL, name.c_str(), &type, &len), "nc_inq_att(" + name + ")");
+    std::string bytes;
+    if (type == NC_CHAR) {
+      bytes.resize(len);
+      if (len) check(nc_get_att_text(ncid_, NC_GLOBAL, name.c_str(), bytes.data()), "nc_get_att");
+    } else if (type == NC_DOUBLE && len == 1) {
+      double v = 0;
+      check(nc_get_att_double(ncid_, NC_GLOBAL, name.c_str(), &v), "nc_get_att");
+      bytes.assign(reinterpret_cast<const char*>(&v), sizeof v);
+    } else if (type == NC_INT64 && len == 1) {
+      long long v = 0;
+      check(nc_get_att_longlong(ncid_, NC_GLOBAL, name.c_str(), &v), "nc_get_att");
+      bytes.assign(reinterpret_cast<const char*>(&v), sizeof v);
+    } else {
+      throw StateFileError(Kind::kCorrupt, "state file '" + path_ + "': attribute '" + name +
+                                               "' has a type no vesvision state file uses");
+    }
+    attrs[name] = {type, bytes};
+  }
+  h = hash_attributes(h, attrs);
   if (static_cast<long long>(h) != stored)
     throw StateFileError(Kind::kCorrupt, "state file '" + path_ +
                                              "': its contents do not match its checksum (the "

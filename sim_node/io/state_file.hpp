@@ -9,9 +9,10 @@
 // wrong type or shape, a signature mismatch) is a StateFileError naming the file, the variable
 // and the reason (with netCDF's nc_strerror message where netCDF reported it).
 // Every file also carries a checksum of its contents (FNV-1a 64 over each variable's name,
-// type, shape and bytes, in the order written): a reader refuses a file whose contents do not
-// match it (a bit flip or a file edited by hand), with kCorrupt. Files of format version 1
-// (written before the checksum) are read without the check.
+// type, shape and bytes, in the order written, then each global attribute's name, type and
+// value, in name order): a reader refuses a file whose contents do not match it (a bit flip or
+// a file edited by hand), with kCorrupt. Files without the checksum (format version 1, written
+// before it) are read without the check.
 // Layout: docs/output_files.md. Used by the bodies engine's dump/restore
 // (lua/engine_state_file.cpp) and by the run checkpoints of both engines
 // (sim_node/app/checkpoint.hpp). Not thread-safe (netCDF is not): use from one thread.
@@ -19,6 +20,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -75,7 +78,9 @@ class StateFileWriter {
   }
 
   // Closes, fsyncs and atomically renames PATH.part to PATH. Further puts throw.
-  void commit();
+  // before_rename runs once the complete file is on disk, just before the rename (checkpoints
+  // keep the previous file there under another name, see app/checkpoint.hpp).
+  void commit(const std::function<void()>& before_rename = {});
 
   const std::string& path() const { return path_; }
 
@@ -99,6 +104,9 @@ class StateFileWriter {
     std::string bytes;  // the values' bytes (text for strings)
   };
   std::vector<PendingData> pending_;
+  // Global attributes put so far: name -> type and bytes (hashed in name order at commit).
+  std::map<std::string, std::pair<int, std::string>> attributes_;
+  void note_attribute(const std::string& name, int nc_type, const void* data, std::size_t n);
 };
 
 class StateFileReader {

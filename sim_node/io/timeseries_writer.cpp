@@ -276,11 +276,17 @@ void TimeSeriesWriter::resume_netcdf(const TimeSeriesResume& at) {
     check_netcdf(nc_inq_varid(old_id, "time", &old_time), "nc_inq_varid(time)", path);
     open_netcdf(part);
     std::vector<double> buf;
+    double t = 0.0;
     for (std::size_t rec = 0; rec < at.records; ++rec) {
-      double t = 0.0;
       check_netcdf(nc_get_var1_double(old_id, old_time, &rec, &t), "nc_get_var1(time)", path);
       check_netcdf(nc_put_var1_double(ncid_, time_varid_, &rec, &t), "nc_put_var1(time)", part);
     }
+    // Its last kept record must be the checkpoint's (else it is another run's file).
+    if (at.records > 0 && t != at.last_time_s)
+      throw std::runtime_error("TimeSeriesWriter: cannot continue '" + path + "': its record " +
+                               std::to_string(at.records) + " is at t = " + std::to_string(t) +
+                               " s, the checkpoint's at " + std::to_string(at.last_time_s) +
+                               " s (not the checkpointed run's output)");
     for (std::size_t c = 0; c < columns_.size(); ++c) {
       int old_var = -1;
       check_netcdf(nc_inq_varid(old_id, columns_[c].name.c_str(), &old_var),

@@ -49,10 +49,10 @@ struct TimeSeriesColumn {
 // Where a run's output stood at a checkpoint: a restored run continues the same files from
 // there (TimeSeriesOptions::resume), so that they end up as an uninterrupted run's.
 struct TimeSeriesResume {
-  std::size_t records = 0;          // records written
-  double last_time_s = 0.0;         // time of the last of them [s]
-  std::uint64_t csv_bytes = 0;      // CSV bytes written, header included
-  std::uint64_t csv_fnv1a64 = 0;    // FNV-1a 64 of those bytes (detects another run's file)
+  std::size_t records = 0;        // records written
+  double last_time_s = 0.0;       // time of the last of them [s]
+  std::uint64_t csv_bytes = 0;    // CSV bytes written, header included
+  std::uint64_t csv_fnv1a64 = 0;  // FNV-1a 64 of those bytes (detects another run's file)
 };
 
 struct TimeSeriesOptions {

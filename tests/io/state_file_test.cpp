@@ -16,6 +16,7 @@
 #include <fstream>
 #include <limits>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -232,4 +233,59 @@ TEST(StateFile, WriterRejectsBadArguments) {
   EXPECT_EQ(error_kind([] { StateFileWriter bad("/nonexistent_dir_ves/state.nc"); }),
             Kind::kWriteFailed);
   std::remove(path.c_str());
+}
+
+// The content checksum: one flipped bit in a variable's data, or an edited attribute, and the
+// file is refused as corrupted (a file that netCDF itself reads without complaint).
+TEST(StateFile, ContentChecksumCatchesAFlippedBitAndAnEditedAttribute) {
+  const std::string path = temp_path("sum");
+  // A recognisable pattern in the data, stored raw (no compression) by HDF5.
+  const double marker = 1.2345678901234567e-300;
+  std::vector<double> values(64, marker);
+  {
+    StateFileWriter w(path);
+    w.put_doubles("values", values);
+    w.put_bytes("blob", {1, 2, 3, 4, 5});
+    w.put_attribute("engine", "string");
+    w.commit();
+  }
+  {
+    StateFileReader ok(path);
+    EXPECT_EQ(ok.get_bytes("blob").size(), 5u);
+  }
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream all;
+    all << in.rdbuf();
+    bytes = all.str();
+  }
+  const std::string pattern(reinterpret_cast<const char*>(&marker), sizeof marker);
+  const std::size_t at = bytes.find(pattern);
+  ASSERT_NE(at, std::string::npos) << "the data is not stored raw";
+  const auto write_copy = [&](const std::string& text, const char* tag) {
+    const std::string copy = temp_path(tag);
+    std::ofstream(copy, std::ios::binary) << text;
+    return copy;
+  };
+  std::string flipped = bytes;
+  flipped[at + 3] ^= 0x04;
+  const std::string bad = write_copy(flipped, "flipped");
+  try {
+    StateFileReader r(bad);
+    FAIL() << "a flipped bit was not noticed";
+  } catch (const StateFileError& e) {
+    EXPECT_EQ(e.kind(), StateFileError::Kind::kCorrupt);
+    EXPECT_NE(std::string(e.what()).find("do not match its checksum"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+  }
+  // An attribute edited in place through netCDF (a valid file, but not the one written).
+  const std::string edited = write_copy(bytes, "edited");
+  int nc = -1;
+  ASSERT_EQ(nc_open(edited.c_str(), NC_WRITE, &nc), NC_NOERR);
+  ASSERT_EQ(nc_put_att_text(nc, NC_GLOBAL, "engine", 6, "bodies"), NC_NOERR);
+  ASSERT_EQ(nc_close(nc), NC_NOERR);
+  EXPECT_THROW(StateFileReader r2(edited), StateFileError);
+  for (const std::string& f : {path, bad, edited}) std::remove(f.c_str());
 }

@@ -217,7 +217,7 @@ void check_csv_file(const std::string& path, std::size_t n_records, std::size_t 
 TEST(TimeSeriesWriter, WritesAndReadsBackBothFormats) {
   const std::string base = temp_base("both");
   {
-    TimeSeriesWriter w({base, OutputFormat::kBoth, 1, "test run", {{"history", "unit test"}}},
+    TimeSeriesWriter w({base, OutputFormat::kBoth, 1, "test run", {{"history", "unit test"}}, {}},
                        sample_columns(5));
     EXPECT_EQ(w.csv_path(), base + ".csv");
     EXPECT_EQ(w.netcdf_path(), base + ".nc");
@@ -234,14 +234,14 @@ TEST(TimeSeriesWriter, SingleFormatWritesOnlyThatFile) {
   const std::string base = temp_base("single");
   remove_outputs(base);
   {
-    TimeSeriesWriter w({base, OutputFormat::kCsv, 3, "", {}}, sample_columns(2));
+    TimeSeriesWriter w({base, OutputFormat::kCsv, 3, "", {}, {}}, sample_columns(2));
     write_records(w, 4, 2);
   }
   EXPECT_EQ(access((base + ".nc").c_str(), F_OK), -1);
   check_csv_file(base + ".csv", 4, 2);
   remove_outputs(base);
   {
-    TimeSeriesWriter w({base, OutputFormat::kNetcdf, 1, "", {}}, sample_columns(2));
+    TimeSeriesWriter w({base, OutputFormat::kNetcdf, 1, "", {}, {}}, sample_columns(2));
     write_records(w, 4, 2);
   }
   EXPECT_EQ(access((base + ".csv").c_str(), F_OK), -1);
@@ -260,7 +260,7 @@ TEST(TimeSeriesWriter, FilesStayReadableAfterAbruptStop) {
     const pid_t pid = fork();
     ASSERT_GE(pid, 0);
     if (pid == 0) {
-      auto* w = new TimeSeriesWriter({base, OutputFormat::kBoth, 1, "", {}}, sample_columns(7));
+      auto* w = new TimeSeriesWriter({base, OutputFormat::kBoth, 1, "", {}, {}}, sample_columns(7));
       write_records(*w, n_records, 7);
       if (how == 1) raise(SIGKILL);
       _exit(0);  // no close, no destructor
@@ -287,7 +287,7 @@ TEST(TimeSeriesWriter, KilledMidRunLeavesReadablePrefix) {
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    TimeSeriesWriter w({base, OutputFormat::kBoth, 1, "", {}}, sample_columns(7));
+    TimeSeriesWriter w({base, OutputFormat::kBoth, 1, "", {}, {}}, sample_columns(7));
     write_records(w, 1000000, 7);
     _exit(3);  // not reached in practice: the parent kills the child long before
   }
@@ -332,7 +332,7 @@ TEST(TimeSeriesWriter, LongRecordsReachTheCsvWholeInOneWrite) {
   for (std::size_t c = 0; c < kColumns; ++c) {
     columns.push_back({"v" + std::to_string(c), "N", "a vector column", kValues, "tether"});
   }
-  TimeSeriesWriter w({base, OutputFormat::kCsv, 3, "", {}}, columns);
+  TimeSeriesWriter w({base, OutputFormat::kCsv, 3, "", {}, {}}, columns);
   EXPECT_EQ(w.csv_write_calls(), 1u);  // the header
   const std::size_t header_bytes = file_text(base + ".csv").size();
   std::vector<double> values(kValues);
@@ -373,7 +373,7 @@ TEST(TimeSeriesWriter, LongRecordsReachTheCsvWholeInOneWrite) {
 TEST(TimeSeriesWriter, ShortRecordsWaitForTheFlush) {
   const std::string base = temp_base("flush_every");
   remove_outputs(base);
-  TimeSeriesWriter w({base, OutputFormat::kCsv, 3, "", {}}, sample_columns(2));
+  TimeSeriesWriter w({base, OutputFormat::kCsv, 3, "", {}, {}}, sample_columns(2));
   const std::string header = file_text(base + ".csv");
   EXPECT_EQ(header.back(), '\n');
   write_records(w, 2, 2);
@@ -397,7 +397,7 @@ TEST(TimeSeriesWriter, ShortRecordsWaitForTheFlush) {
 TEST(TimeSeriesWriter, BadColumnsAndRecordsAreClearErrors) {
   const std::string base = temp_base("bad");
   auto make = [&](std::vector<TimeSeriesColumn> cols) {
-    TimeSeriesWriter w({base, OutputFormat::kCsv, 1, "", {}}, std::move(cols));
+    TimeSeriesWriter w({base, OutputFormat::kCsv, 1, "", {}, {}}, std::move(cols));
   };
   EXPECT_THROW(make({{"time", "s", "", 0, "tether"}}), std::invalid_argument);
   EXPECT_THROW(make({{"a", "N", "", 0, "tether"}, {"a", "N", "", 0, "tether"}}),
@@ -413,7 +413,7 @@ TEST(TimeSeriesWriter, BadColumnsAndRecordsAreClearErrors) {
     EXPECT_NE(std::string(e.what()).find("'b' has 4 values along 'tether'"), std::string::npos)
         << e.what();
   }
-  TimeSeriesWriter w({base, OutputFormat::kBoth, 1, "", {}}, sample_columns(3));
+  TimeSeriesWriter w({base, OutputFormat::kBoth, 1, "", {}, {}}, sample_columns(3));
   EXPECT_THROW(w.column("tension_tip"), std::invalid_argument);
   EXPECT_THROW(w.set(1, 1.0), std::invalid_argument);  // vector column given one value
   EXPECT_THROW(w.set(1, std::vector<double>{1.0, 2.0}), std::invalid_argument);
@@ -429,7 +429,7 @@ TEST(TimeSeriesWriter, BadColumnsAndRecordsAreClearErrors) {
 TEST(TimeSeriesWriter, NetcdfErrorNamesFileAndMessage) {
   const std::string base = "/nonexistent_dir_ves/out";
   try {
-    TimeSeriesWriter w({base, OutputFormat::kNetcdf, 1, "", {}}, sample_columns(1));
+    TimeSeriesWriter w({base, OutputFormat::kNetcdf, 1, "", {}, {}}, sample_columns(1));
     FAIL() << "no error";
   } catch (const ves::io::NetcdfError& e) {
     const std::string msg = e.what();
@@ -437,7 +437,7 @@ TEST(TimeSeriesWriter, NetcdfErrorNamesFileAndMessage) {
     EXPECT_NE(msg.find(nc_strerror(e.status())), std::string::npos) << msg;
   }
   try {
-    TimeSeriesWriter w({base, OutputFormat::kCsv, 1, "", {}}, sample_columns(1));
+    TimeSeriesWriter w({base, OutputFormat::kCsv, 1, "", {}, {}}, sample_columns(1));
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent_dir_ves/out.csv"), std::string::npos);

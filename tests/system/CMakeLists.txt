@@ -129,18 +129,17 @@ endforeach()
 
 # Every DDS test has its own domain id (ctest -j runs them side by side): a scenario added to
 # a list above must not run into the next block. (tests/viewer_node uses 211..219.)
-# Checkpoint/restart of whole runs (checkpoint_system.sh); domain ids 210..216.
-set(ves_checkpoint_domain 210)
+# Checkpoint/restart of whole runs (checkpoint_system.sh); only the lockstep scenario uses DDS,
+# on domain 209.
 foreach(scenario string lua omni lockstep signal errors config)
   add_test(NAME system_checkpoint_${scenario}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_system.sh ${scenario}
-                   $<TARGET_FILE:sim_node> $<TARGET_FILE:flight_node> ${ves_checkpoint_domain}
+                   $<TARGET_FILE:sim_node> $<TARGET_FILE:flight_node> 209
                    ${PROJECT_SOURCE_DIR}/../shared/data/omni)
   set_tests_properties(system_checkpoint_${scenario} PROPERTIES LABELS system TIMEOUT 300
                        SKIP_REGULAR_EXPRESSION "SKIP: ")
-  list(APPEND ves_system_domains ${ves_checkpoint_domain})
-  math(EXPR ves_checkpoint_domain "${ves_checkpoint_domain} + 1")
 endforeach()
+list(APPEND ves_system_domains 209)
 
 set(ves_system_domains_unique ${ves_system_domains})
 list(REMOVE_DUPLICATES ves_system_domains_unique)

@@ -6,7 +6,7 @@
 #   checkpoint_system.sh SCENARIO SIM_NODE FLIGHT_NODE DOMAIN OMNI_DIR
 # Scenarios:
 #   string     2 h of the default rig, spin_control in-process, checkpoint at 1 h, SIGKILL
-#   lua        the esail12 Lua model, checkpoint every 20 s of 60 s, SIGKILL
+#   lua        the esail12 Lua model, checkpoint every 20 s of 150 s, SIGKILL
 #   omni       real OMNI wind of January 2020 with gap filling (skipped without the data)
 #   lockstep   flight_node in lock-step: checkpointed, both processes killed, restored with a
 #              new flight_node whose algorithm restores its state: equal to the in-process run
@@ -32,26 +32,29 @@ same_outputs() {  # BASE_A BASE_B
 }
 
 # Runs "$@" in the background until the line "checkpoint at t = T" appears in LOG, then waits a
-# random 0..0.5 s more and kills it with SIGKILL.
+# random 0..90 ms more and kills it with SIGKILL; the run must still have been running then
+# (exit status 137), so the restore really continues a killed run.
 run_and_kill_after_checkpoint() {  # LOG T ARGS...
   local log=$1 t=$2
   shift 2
   "$@" >"$log" 2>&1 &
   local pid=$!
   pids+=("$pid")
-  for _ in $(seq 1 600); do
+  for _ in $(seq 1 3000); do
     grep -q "checkpoint at t = $t s" "$log" && break
     kill -0 "$pid" 2>/dev/null || fail "the run ended before its checkpoint at t = $t s"
-    sleep 0.1
+    sleep 0.02
   done
   grep -q "checkpoint at t = $t s" "$log" || fail "no checkpoint at t = $t s"
-  sleep "0.$((RANDOM % 5))"
+  sleep "0.0$((RANDOM % 10))"
   kill -9 "$pid" 2>/dev/null
   wait "$pid" 2>/dev/null
-  cp "${log%.log}.checkpoint.nc" mid.nc 2>/dev/null || true
+  local rc=$?
+  [ "$rc" = 137 ] || fail "the run was not killed (exit status $rc): it ended too soon"
+  grep -q "summary at t" "$log" && fail "the run had finished before the kill"
 }
 
-# Restores from the newest checkpoint at or before the kill (generation 0 or 1).
+# Restores from the newest checkpoint (generation 0, which exists at every moment).
 restore() {  # BASE LOG [EXTRA ARGS...]
   local base=$1 log=$2
   shift 2
@@ -73,7 +76,7 @@ case "$scenario" in
     ;;
   lua)
     model=$(dirname "$0")/../../lua/examples/esail12.lua
-    common=(--model "$model" --tmax 60 --progress 0)
+    common=(--model "$model" --tmax 150 --progress 0)
     "$sim" "${common[@]}" --output full >full.log 2>&1 || fail "uninterrupted run failed"
     run_and_kill_after_checkpoint part.log 20 "$sim" "${common[@]}" --output part --checkpoint_every 20
     restore part rest.log
@@ -108,7 +111,7 @@ case "$scenario" in
     "$flight" --algorithm spin_control "${fdds[@]}" >flight2.log 2>&1 &
     pids+=("$!")
     restore part rest.log
-    grep -q "restor" flight2.log || fail "the new flight node did not restore its algorithm"
+    grep -q "restored" flight2.log || fail "the new flight node did not restore its algorithm"
     cmp free.csv part.csv || fail "lock-step across a restore differs from the in-process run"
     cmp free.events.csv part.events.csv || fail "events differ from the in-process run"
     ;;
@@ -152,7 +155,7 @@ case "$scenario" in
       grep -qi "segmentation\|core dumped\|terminate called" err.log && fail "$what: crashed"
     }
     head -c 20000 good.nc >truncated.nc
-    expect_error truncated "truncated.nc" --restore truncated.nc
+    expect_error truncated "truncated.nc.*truncated, corrupt" --restore truncated.nc
     # One flipped byte inside the data: the content checksum refuses it.
     model=$(cd "$(dirname "$0")" && pwd)/lua_keys_model.lua
     "$sim" --model "$model" --tmax 1 --dump lua_dump.nc --progress 0 >lua.log 2>&1 ||
@@ -168,9 +171,9 @@ for i in range(n // 2, n - 64, 4096):
     b[i] ^= 0x10
 open(p, 'wb').write(bytes(b))
 EOF
-    expect_error corrupted "flipped.nc" --restore flipped.nc
+    expect_error corrupted "flipped.nc.*corrupt" --restore flipped.nc
     printf 'not a netCDF file\n' >foreign.nc
-    expect_error foreign "foreign.nc" --restore foreign.nc
+    expect_error foreign "foreign.nc.*not netCDF" --restore foreign.nc
     expect_error missing "nothing_here.nc" --restore nothing_here.nc
     expect_error "changed option" "Np = 12 (command line), the checkpointed run had 10" \
       --restore good.nc --Np 12
@@ -208,9 +211,12 @@ EOF
     grep -q "cut.ves:1" cut.log || fail "the refusal does not name cut.ves:1: $(cat cut.log)"
     # Checkpoint, kill, restore.
     "$sim" --config run.conf --output full --progress 0 >full.log 2>&1 || fail "full run failed"
+    # Paced to 20x real time so that the kill falls inside the run (the model is fast).
     run_and_kill_after_checkpoint part.log 10 \
-      "$sim" --config run.conf --output part --checkpoint_every 10 --progress 0
-    restore part rest.log --config run.conf --output part
+      "$sim" --config run.conf --output part --checkpoint_every 10 --progress 0 \
+      --pacing realtime --speed 20 --publish_scene false --domain_id "$domain" \
+      --partition "ves_checkpoint_config_$$"
+    restore part rest.log --config run.conf --output part --pacing free
     same_outputs full part
     ;;
   *)
