@@ -422,6 +422,14 @@ std::vector<OptionSpec> build_registry() {
                    "OpenMP threads (0: the OpenMP default, OMP_NUM_THREADS or all cores)", run,
                    ">= 0", int_in_range(0, kIntMax)));
 
+  OptionSpec key = make("key", &S::key, "", "",
+                        "Scripted keys T:K (a time [s] and a character or key name such as Esc, "
+                        "Left), comma-separated or --key repeated; added to the event script as "
+                        "`T key K` (both engines)",
+                        run);
+  key.repeatable = true;
+  r.push_back(key);
+
   // Added: checkpoints (docs/checkpoints.md).
   const std::string cp = "Checkpoints (added by vesvision)";
   r.push_back(make("checkpoint_every", &S::checkpoint_every, "0", "s",
@@ -454,13 +462,6 @@ std::vector<OptionSpec> build_registry() {
                    "Where the last good state goes if the run blows up (empty: MODEL_blowup.nc "
                    "in the working directory)",
                    lua));
-  OptionSpec key = make("key", &S::key, "", "",
-                        "Scripted keys T:K (a time [s] and a character or key name such as Esc, "
-                        "Left), comma-separated or --key repeated; added to the event script as "
-                        "`T key K` (both engines)",
-                        run);
-  key.repeatable = true;
-  r.push_back(key);
   // The options a Lua model run uses (solar wind for vesGetSolarWind, time, output, pacing,
   // DDS, events, checkpoints); the rest describe the string engine's rig.
   for (const char* name : {"SWangle",
