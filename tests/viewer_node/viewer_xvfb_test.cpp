@@ -63,6 +63,8 @@ struct Child {
   void start(const std::vector<std::string>& argv, const std::string& log_path,
              const std::vector<std::string>& env = {}, const std::string& cwd = "") {
     log = log_path;
+    exited = false;  // a Child may be started again after stop(): the new process is live
+    status = 0;
     pid = fork();
     if (pid == 0) {
       if (!cwd.empty() && chdir(cwd.c_str()) != 0) _exit(126);
