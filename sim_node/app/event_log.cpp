@@ -9,12 +9,6 @@
 namespace ves::app {
 namespace {
 
-std::uint64_t fnv1a_text(std::uint64_t h, const std::string& text) {
-  Fnv1a64 f(h);
-  f.add_text(text);
-  return f.value();
-}
-
 // One CSV field: quoted when it holds a comma, a quote or a line break (RFC 4180).
 std::string csv_field(const std::string& text) {
   if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
@@ -45,21 +39,21 @@ EventLog::EventLog(const std::string& path, const io::StateFileReader* restore) 
                              "' of the checkpointed run: it cannot be opened");
   std::string head(bytes, '\0');
   const std::size_t got = std::fread(head.data(), 1, head.size(), file_.get());
-  if (got != bytes || fnv1a_text(Fnv1a64::kOffsetBasis, head) != static_cast<std::uint64_t>(at[1]))
+  if (got != bytes || fnv1a64(head) != static_cast<std::uint64_t>(at[1]))
     throw std::runtime_error("cannot continue the events file '" + path_ +
                              "': it is not the checkpointed run's (or is shorter)");
   if (::ftruncate(fileno(file_.get()), static_cast<off_t>(bytes)) != 0)
     throw std::runtime_error("cannot cut the events file '" + path_ + "' back to the checkpoint");
   std::fseek(file_.get(), 0, SEEK_END);
   bytes_ = bytes;
-  hash_ = static_cast<std::uint64_t>(at[1]);
+  hash_ = Fnv1a64(static_cast<std::uint64_t>(at[1]));
 }
 
 void EventLog::write_text(const std::string& text) {
   std::fputs(text.c_str(), file_.get());
   std::fflush(file_.get());
   bytes_ += text.size();
-  hash_ = fnv1a_text(hash_, text);
+  hash_.add_text(text);
 }
 
 void EventLog::record(double t_s, const std::string& kind, const std::string& text,
@@ -86,7 +80,7 @@ std::vector<EventData> EventLog::take() {
 
 void EventLog::save_checkpoint(io::StateFileWriter& w) const {
   w.put_int64s("events.file",
-               {static_cast<std::int64_t>(bytes_), static_cast<std::int64_t>(hash_)});
+               {static_cast<std::int64_t>(bytes_), static_cast<std::int64_t>(hash_.value())});
 }
 
 }  // namespace ves::app

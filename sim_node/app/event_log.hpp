@@ -41,8 +41,8 @@ class EventLog {
   };
   std::string path_;
   std::unique_ptr<std::FILE, FileCloser> file_;
-  std::uint64_t bytes_ = 0;                     // bytes in the file
-  std::uint64_t hash_ = Fnv1a64::kOffsetBasis;  // FNV-1a 64 of them
+  std::uint64_t bytes_ = 0;  // bytes in the file
+  Fnv1a64 hash_;             // FNV-1a 64 of them
   std::vector<EventData> pending_;
 };
 

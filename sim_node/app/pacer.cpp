@@ -8,6 +8,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <memory>
@@ -243,14 +244,10 @@ void Pacer::write_checkpoint(std::uint64_t k, double t_k) {
   ++checkpoints_;
   const double took_s = wall_seconds(start);
   checkpoint_wall_s_ += took_s;
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  long bytes = 0;
-  if (f) {
-    std::fseek(f, 0, SEEK_END);
-    bytes = std::ftell(f);
-    std::fclose(f);
-  }
-  checkpoint_bytes_ = static_cast<std::uint64_t>(bytes);
+  std::error_code size_error;
+  checkpoint_bytes_ = std::filesystem::file_size(path, size_error);
+  if (size_error) checkpoint_bytes_ = 0;
+  const double bytes = static_cast<double>(checkpoint_bytes_);
   std::printf("sim_node: checkpoint at t = %.6g s (tick %llu) -> %s (%.1f kB, %.1f ms)\n",
               sim_.time(), static_cast<unsigned long long>(k), path.c_str(), bytes / 1024.0,
               1e3 * took_s);
@@ -409,10 +406,12 @@ int Pacer::run() {
     SensorsData sensors;
     if (local_algorithm_ || exchange) {
       sensors = sim_.sensors(k);
-      // Ask the flight node for its state when the next tick top is a checkpoint.
+      // Ask the flight node for its state when the next tick top is a checkpoint (an
+      // in-process algorithm is asked by write_checkpoint itself).
       sensors.flight_state_requested =
-          checkpointing() && (t_next >= next_checkpoint_s_ - eps ||
-                              (tmax >= 0 && t_next >= tmax - eps) || stop_after_checkpoint);
+          exchange && checkpointing() &&
+          (t_next >= next_checkpoint_s_ - eps || (tmax >= 0 && t_next >= tmax - eps) ||
+           stop_after_checkpoint);
     }
     const auto publish_start = WallClock::now();
     if (exchange) bridge_->publish_sensors(sensors);

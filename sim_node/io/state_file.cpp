@@ -24,25 +24,16 @@ constexpr const char* kVersionAttribute = "vesvision_state_version";
 constexpr long long kFormatVersion = 2;  // 2: content checksum
 constexpr const char* kHashAttribute = "vesvision_content_fnv1a64";
 
-// FNV-1a 64 over raw bytes, continuing from h.
-std::uint64_t fnv1a(std::uint64_t h, const void* data, std::size_t n) {
-  Fnv1a64 f(h);
-  f.add_bytes(data, n);
-  return f.value();
-}
-
 // The part of the content checksum one variable adds: name, type, shape, then its bytes.
-std::uint64_t hash_variable(std::uint64_t h, const std::string& name, int nc_type,
+std::uint64_t hash_variable(std::uint64_t start, const std::string& name, int nc_type,
                             const std::vector<std::size_t>& shape, const void* data,
                             std::size_t bytes) {
-  h = fnv1a(h, name.data(), name.size() + 1);
-  const std::int64_t type = nc_type;
-  h = fnv1a(h, &type, sizeof type);
-  for (std::size_t n : shape) {
-    const std::uint64_t len = n;
-    h = fnv1a(h, &len, sizeof len);
-  }
-  return fnv1a(h, data, bytes);
+  Fnv1a64 h(start);
+  h.add_bytes(name.data(), name.size() + 1);
+  h.add_value(static_cast<std::int64_t>(nc_type));
+  for (std::size_t n : shape) h.add_value(static_cast<std::uint64_t>(n));
+  h.add_bytes(data, bytes);
+  return h.value();
 }
 
 using Kind = StateFileError::Kind;

@@ -182,14 +182,6 @@ void TimeSeriesWriter::open_csv() {
   }
 }
 
-namespace {
-std::uint64_t fnv1a_update(std::uint64_t h, const char* p, std::size_t n) {
-  Fnv1a64 f(h);
-  f.add_bytes(p, n);
-  return f.value();
-}
-}  // namespace
-
 void TimeSeriesWriter::resume_csv(const TimeSeriesResume& at) {
   const std::string path = csv_path();
   csv_fd_ = ::open(path.c_str(), O_RDWR | O_CLOEXEC);
@@ -197,13 +189,14 @@ void TimeSeriesWriter::resume_csv(const TimeSeriesResume& at) {
     throw std::runtime_error("TimeSeriesWriter: cannot continue '" + path +
                              "' from the checkpoint: " + std::strerror(errno));
   // The first csv_bytes must be this run's: hash them as they are read back.
-  std::uint64_t h = Fnv1a64::kOffsetBasis, left = at.csv_bytes;
+  Fnv1a64 h;
+  std::uint64_t left = at.csv_bytes;
   char buf[1 << 16];
   while (left > 0) {
     const ssize_t n = ::read(csv_fd_, buf, std::min<std::uint64_t>(left, sizeof buf));
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;
-    h = fnv1a_update(h, buf, static_cast<std::size_t>(n));
+    h.add_bytes(buf, static_cast<std::size_t>(n));
     left -= static_cast<std::uint64_t>(n);
   }
   const auto fail = [&](const std::string& why) {
@@ -215,7 +208,7 @@ void TimeSeriesWriter::resume_csv(const TimeSeriesResume& at) {
   if (left > 0)
     fail("it holds " + std::to_string(at.csv_bytes - left) + " bytes, the checkpoint expects " +
          std::to_string(at.csv_bytes) + " (a shorter or another file)");
-  if (h != at.csv_fnv1a64) fail("its first bytes are not the checkpointed run's output");
+  if (h.value() != at.csv_fnv1a64) fail("its first bytes are not the checkpointed run's output");
   if (::ftruncate(csv_fd_, static_cast<off_t>(at.csv_bytes)) != 0 ||
       ::lseek(csv_fd_, 0, SEEK_END) < 0)
     fail(std::strerror(errno));
@@ -231,14 +224,14 @@ TimeSeriesResume TimeSeriesWriter::resume_point() {
   r.records = records_;
   r.last_time_s = last_time_;
   r.csv_bytes = csv_bytes_;
-  r.csv_fnv1a64 = csv_hash_;
+  r.csv_fnv1a64 = csv_hash_.value();
   return r;
 }
 
 void TimeSeriesWriter::write_csv_pending() {
   const char* p = csv_pending_.data();
   std::size_t left = csv_pending_.size();
-  csv_hash_ = fnv1a_update(csv_hash_, p, left);
+  csv_hash_.add_bytes(p, left);
   csv_bytes_ += left;
   // One write(2) normally takes it all (a regular file); the loop only covers a short write
   // (disk full, or a signal) and EINTR.
@@ -276,11 +269,15 @@ void TimeSeriesWriter::resume_netcdf(const TimeSeriesResume& at) {
     check_netcdf(nc_inq_varid(old_id, "time", &old_time), "nc_inq_varid(time)", path);
     open_netcdf(part);
     std::vector<double> buf;
-    double t = 0.0;
-    for (std::size_t rec = 0; rec < at.records; ++rec) {
-      check_netcdf(nc_get_var1_double(old_id, old_time, &rec, &t), "nc_get_var1(time)", path);
-      check_netcdf(nc_put_var1_double(ncid_, time_varid_, &rec, &t), "nc_put_var1(time)", part);
+    std::vector<double> times(at.records);
+    const std::size_t first = 0, n_records = at.records;
+    if (n_records > 0) {
+      check_netcdf(nc_get_vara_double(old_id, old_time, &first, &n_records, times.data()),
+                   "nc_get_vara(time)", path);
+      check_netcdf(nc_put_vara_double(ncid_, time_varid_, &first, &n_records, times.data()),
+                   "nc_put_vara(time)", part);
     }
+    const double t = n_records > 0 ? times.back() : 0.0;
     // Its last kept record must be the checkpoint's (else it is another run's file).
     if (at.records > 0 && t != at.last_time_s)
       throw std::runtime_error("TimeSeriesWriter: cannot continue '" + path + "': its record " +

@@ -124,8 +124,8 @@ class TimeSeriesWriter {
   std::string csv_line_;     // reused buffer for one CSV record
   std::string csv_pending_;  // whole records not yet written (at most flush_every - 1 or so)
   std::size_t csv_write_calls_ = 0;
-  std::uint64_t csv_bytes_ = 0;                     // CSV bytes handed to write(2)
-  std::uint64_t csv_hash_ = Fnv1a64::kOffsetBasis;  // FNV-1a 64 of them
+  std::uint64_t csv_bytes_ = 0;  // CSV bytes handed to write(2)
+  Fnv1a64 csv_hash_;             // FNV-1a 64 of them
   std::size_t records_ = 0;
   double last_time_ = 0.0;
   bool closed_ = false;
