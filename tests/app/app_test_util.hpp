@@ -20,16 +20,22 @@
 
 namespace ves::app::test {
 
-// Options at their defaults, then `--name=value` for each pair (no configuration file).
-inline io::SimOptions make_options(const std::vector<std::string>& settings) {
-  std::vector<std::string> args = {"test", "--realsw=false"};
-  for (const std::string& s : settings) args.push_back("--" + s);
-  std::vector<const char*> argv;
+// Options at their defaults, then the command-line arguments `args` (no configuration file),
+// checked like sim_node checks them.
+inline io::Options options_from_command_line(const std::vector<std::string>& args) {
+  std::vector<const char*> argv = {"test"};
   for (const std::string& a : args) argv.push_back(a.c_str());
   io::Options o;
   o.apply_command_line(static_cast<int>(argv.size()), argv.data());
   o.validate_combinations();
-  return o.values();
+  return o;
+}
+
+// Options at their defaults (constant solar wind), then `--name=value` for each pair.
+inline io::SimOptions make_options(const std::vector<std::string>& settings) {
+  std::vector<std::string> args = {"--realsw=false"};
+  for (const std::string& s : settings) args.push_back("--" + s);
+  return options_from_command_line(args).values();
 }
 
 // A fresh directory under the system temp dir, unique to this process and name.

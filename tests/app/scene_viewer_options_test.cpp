@@ -17,15 +17,9 @@ namespace {
 // Options of a small Lua model run (seed Table 5's two bodies), no event file, plus `settings`.
 io::Options lua_options(const std::vector<std::string>& settings) {
   std::vector<std::string> args = {
-      "test", "--model=" + std::string(VES_SOURCE_DIR) + "/lua/examples/twobody.lua",
-      "--eventfile="};
+      "--model=" + std::string(VES_SOURCE_DIR) + "/lua/examples/twobody.lua", "--eventfile="};
   for (const std::string& s : settings) args.push_back("--" + s);
-  std::vector<const char*> argv;
-  for (const std::string& a : args) argv.push_back(a.c_str());
-  io::Options o;
-  o.apply_command_line(static_cast<int>(argv.size()), argv.data());
-  o.validate_combinations();
-  return o;
+  return test::options_from_command_line(args);
 }
 
 struct Case {

@@ -29,6 +29,16 @@ SceneSnapshot rig_at(double t) {
 
 // ---- history buffers -------------------------------------------------------------------------
 
+// The message parse_viewer_options gives for a bad command line ("no error" if none).
+std::string parse_error(const std::vector<std::string>& args) {
+  try {
+    parse_viewer_options(args);
+  } catch (const std::invalid_argument& e) {
+    return std::string(e.what());
+  }
+  return std::string("no error");
+}
+
 TEST(HistoryBuffer, MergesSortsAndReplacesEqualTimes) {
   HistoryBuffer<SolarWindSampleData> h;
   EXPECT_EQ(h.merge({{30, 1, 300, false}, {10, 1, 100, false}, {20, 1, 200, true}}), 0);
@@ -445,18 +455,10 @@ TEST(ViewerOptions, DdsOptionsInSimNodeSpellingAndAliases) {
   EXPECT_EQ(d.dds.profile, "ves_local");
   EXPECT_EQ(d.dds.partition, "vesvision");
   // Errors name the spelling given.
-  auto message = [](std::vector<std::string> args) {
-    try {
-      parse_viewer_options(args);
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_EQ(message({"--domain_id", "x"}),
+  EXPECT_EQ(parse_error({"--domain_id", "x"}),
             "viewer_node: --domain_id: 'x' is not an integer in 0..232");
-  EXPECT_EQ(message({"--profile", ""}), "viewer_node: --profile: '' must not be empty");
-  EXPECT_EQ(message({"--partition", ""}), "viewer_node: --partition: '' must not be empty");
+  EXPECT_EQ(parse_error({"--profile", ""}), "viewer_node: --profile: '' must not be empty");
+  EXPECT_EQ(parse_error({"--partition", ""}), "viewer_node: --partition: '' must not be empty");
   const std::string usage = viewer_usage();
   EXPECT_NE(usage.find("--domain_id N"), std::string::npos);
   EXPECT_NE(usage.find("(also --domain)"), std::string::npos);
@@ -557,22 +559,14 @@ TEST(SceneOptions, KeyFTogglesUntilTheScenesFogChanges) {
 }
 
 TEST(ViewerOptions, BadValuesNameOptionAndValue) {
-  auto message = [](std::vector<std::string> args) {
-    try {
-      parse_viewer_options(args);
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_NE(message({"--domain", "999"}).find("--domain: '999'"), std::string::npos);
-  EXPECT_NE(message({"--fps", "abc"}).find("not a number"), std::string::npos);
-  EXPECT_NE(message({"--size", "800"}).find("WIDTHxHEIGHT"), std::string::npos);
-  EXPECT_NE(message({"--screenshot", "a.jpg"}).find(".png or .ppm"), std::string::npos);
-  EXPECT_NE(message({"--demo", "x"}).find("rig or lua"), std::string::npos);
-  EXPECT_NE(message({"--redraw", "never"}).find("changes or always"), std::string::npos);
-  EXPECT_NE(message({"--bogus"}).find("unknown option '--bogus'"), std::string::npos);
-  EXPECT_NE(message({"--domain"}).find("needs a value"), std::string::npos);
+  EXPECT_NE(parse_error({"--domain", "999"}).find("--domain: '999'"), std::string::npos);
+  EXPECT_NE(parse_error({"--fps", "abc"}).find("not a number"), std::string::npos);
+  EXPECT_NE(parse_error({"--size", "800"}).find("WIDTHxHEIGHT"), std::string::npos);
+  EXPECT_NE(parse_error({"--screenshot", "a.jpg"}).find(".png or .ppm"), std::string::npos);
+  EXPECT_NE(parse_error({"--demo", "x"}).find("rig or lua"), std::string::npos);
+  EXPECT_NE(parse_error({"--redraw", "never"}).find("changes or always"), std::string::npos);
+  EXPECT_NE(parse_error({"--bogus"}).find("unknown option '--bogus'"), std::string::npos);
+  EXPECT_NE(parse_error({"--domain"}).find("needs a value"), std::string::npos);
 }
 
 // ---- demo scenes -----------------------------------------------------------------------------
