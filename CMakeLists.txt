@@ -54,6 +54,7 @@ else()
     add_subdirectory(flight_node)
     add_subdirectory(viewer_node)
     add_subdirectory(sim_node/app)
+    add_subdirectory(campaign)  # vescampaign: parameter sweeps and Monte Carlo campaigns
   endif()
   if(VES_BUILD_TESTS)
     add_subdirectory(tests)
