@@ -13,3 +13,5 @@ target_link_libraries(vescampaign PRIVATE ves_campaign)
 target_compile_definitions(vescampaign PRIVATE VES_BUILD_SIM_NODE="$<TARGET_FILE:sim_node>"
                                                VES_BUILD_FLIGHT_NODE="$<TARGET_FILE:flight_node>")
 ves_target_warnings(vescampaign)
+# It starts the sim_node and flight_node of this build: build them with it.
+add_dependencies(vescampaign sim_node flight_node)

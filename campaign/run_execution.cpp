@@ -27,16 +27,21 @@ namespace fs = std::filesystem;
 std::mutex g_children_mutex;
 std::set<pid_t> g_children;
 
-// Starts ARGS in FOLDER with stdout and stderr appended to LOG_PATH. The child gets SIGTERM
+// Starts ARGS in FOLDER with stdout appended to LOG_PATH and stderr to ERR_PATH. The child gets SIGTERM
 // when the thread that started it ends (the worker, or vescampaign itself killed), so no run
 // outlives its campaign process; sim_node answers it with a checkpoint.
 pid_t spawn(const std::vector<std::string>& args, const std::string& folder,
-            const std::string& log_path) {
+            const std::string& log_path, const std::string& err_path) {
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   const int log = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (log < 0) throw std::runtime_error("cannot open " + log_path + ": " + std::strerror(errno));
+  const int err = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (err < 0) {
+    ::close(log);
+    throw std::runtime_error("cannot open " + err_path + ": " + std::strerror(errno));
+  }
   std::lock_guard<std::mutex> lock(g_children_mutex);
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
@@ -46,13 +51,14 @@ pid_t spawn(const std::vector<std::string>& args, const std::string& folder,
     if (::getppid() != parent) ::_exit(127);
     if (::chdir(folder.c_str()) != 0) ::_exit(127);
     ::dup2(log, 1);
-    ::dup2(log, 2);
+    ::dup2(err, 2);
     ::execv(argv[0], argv.data());
     const char msg[] = "vescampaign: cannot execute the program (execv failed)\n";
     [[maybe_unused]] ssize_t n = ::write(2, msg, sizeof msg - 1);
     ::_exit(127);
   }
   ::close(log);
+  ::close(err);
   if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
   g_children.insert(pid);
   return pid;
@@ -84,20 +90,21 @@ int wait_or_kill(pid_t pid, double seconds) {
   return wait_for(pid);
 }
 
-// sim_node's error lines from its log ("sim_node: ..." but not its checkpoint notes), else the
-// last line.
-std::string error_from_log(const std::string& log_path) {
-  std::ifstream in(log_path);
-  std::string line, last, errors;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    last = line;
-    if (line.rfind("=== ", 0) == 0) errors.clear();  // an attempt's header: older errors go
-    if (line.rfind("sim_node: ", 0) == 0 && line.find(": checkpoint at") == std::string::npos &&
-        line.find("waiting for") == std::string::npos)
-      errors += (errors.empty() ? "" : " ") + line;
+// The error sim_node wrote to stderr (this attempt's; its progress lines left out), in one
+// line, else the last line of its log.
+std::string error_text(const std::string& err_path, const std::string& log_path) {
+  std::ifstream err(err_path);
+  std::string line, text;
+  while (std::getline(err, line)) {
+    if (line.empty() || line.rfind("t = ", 0) == 0 || line.rfind("done: ", 0) == 0) continue;
+    text += (text.empty() ? "" : " ") + line;
   }
-  return errors.empty() ? last : errors;
+  if (!text.empty()) return text;
+  std::ifstream log(log_path);
+  std::string last;
+  while (std::getline(log, line))
+    if (!line.empty()) last = line;
+  return last;
 }
 
 void append_line(const std::string& path, const std::string& text) {
@@ -116,8 +123,8 @@ void drop_unkept_outputs(const std::string& folder, const std::vector<std::strin
   if (!kept("nc")) fs::remove(folder + "/run.nc", ec);
   if (!kept("events")) fs::remove(folder + "/run.events.csv", ec);
   if (!kept("log")) {
-    fs::remove(folder + "/sim_node.log", ec);
-    fs::remove(folder + "/flight_node.log", ec);
+    for (const char* f : {"/sim_node.log", "/sim_node.err", "/flight_node.log", "/flight_node.err"})
+      fs::remove(folder + f, ec);
   }
   if (!kept("checkpoint"))
     for (const auto& entry : fs::directory_iterator(folder, ec))
@@ -151,7 +158,9 @@ RunOutcome execute_run(const Plan& plan, const PlannedRun& run) {
   }
   const bool resume = before.status == RunStatus::kPartial;
   const std::string sim_log = folder + "/sim_node.log";
+  const std::string sim_err = folder + "/sim_node.err";
   const std::string flight_log = folder + "/flight_node.log";
+  fs::remove(sim_err);  // the error of this attempt only
   write_text_file(folder + "/started_unix",
                   std::to_string(std::chrono::duration<double>(
                                      std::chrono::system_clock::now().time_since_epoch())
@@ -166,9 +175,10 @@ RunOutcome execute_run(const Plan& plan, const PlannedRun& run) {
   pid_t flight = -1;
   if (plan.campaign.flight == FlightPlacement::kLockstep) {
     append_line(flight_log, "=== vescampaign: starting flight_node");
-    flight = spawn(flight_node_arguments(plan, run), folder, flight_log);
+    flight = spawn(flight_node_arguments(plan, run), folder, flight_log,
+                   folder + "/flight_node.err");
   }
-  const int status = wait_for(spawn(sim_args, folder, sim_log));
+  const int status = wait_for(spawn(sim_args, folder, sim_log, sim_err));
   // flight_node ends by itself when sim_node says "finished"; a lost one is stopped.
   if (flight > 0) {
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ::kill(flight, SIGTERM);
@@ -184,7 +194,7 @@ RunOutcome execute_run(const Plan& plan, const PlannedRun& run) {
     return RunOutcome::kInterrupted;
   }
   if (WEXITSTATUS(status) != 0) {
-    write_run_failed(folder, error_from_log(sim_log) + " (sim_node exit code " +
+    write_run_failed(folder, error_text(sim_err, sim_log) + " (sim_node exit code " +
                                  std::to_string(WEXITSTATUS(status)) + ")");
     return RunOutcome::kFailed;
   }

@@ -174,6 +174,10 @@ std::string write_summary_plots(const Plan& plan, const std::vector<RunState>& s
         "set grid\nset key off\n";
   int plots = 0;
   for (std::size_t q = 0; q < plan.campaign.summary.size(); ++q) {
+    bool any_value = false;  // gnuplot stops at a plot without a single point
+    for (const RunState& s : states)
+      any_value = any_value || (s.status == RunStatus::kDone && std::isfinite(s.quantities[q]));
+    if (!any_value) continue;
     const std::string& name = plan.campaign.summary[q];
     const std::string unit = find_summary_quantity(name)->unit;
     const int col = int(numeric.size() + q + 1);

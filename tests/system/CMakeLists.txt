@@ -140,6 +140,10 @@ foreach(scenario string lua omni lockstep signal errors config)
                        SKIP_REGULAR_EXPRESSION "SKIP: ")
 endforeach()
 list(APPEND ves_system_domains 209)
+# tests/campaign (campaign_system.sh) uses 135-160.
+foreach(d RANGE 135 160)
+  list(APPEND ves_system_domains ${d})
+endforeach()
 
 set(ves_system_domains_unique ${ves_system_domains})
 list(REMOVE_DUPLICATES ves_system_domains_unique)
