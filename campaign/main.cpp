@@ -132,6 +132,14 @@ int finish_campaign(const Plan& plan) {
   return list_failed(plan, states) > 0 ? kExitRunsFailed : kExitOk;
 }
 
+// Refuses run folders of other options (an edited campaign file, the same output_dir).
+void check_run_folders(const Plan& plan) {
+  for (const PlannedRun& r : plan.runs) {
+    const std::string why = folder_mismatch(run_folder(plan, r.id), run_command_text(plan, r));
+    if (!why.empty()) throw UsageError(why);
+  }
+}
+
 // The runs not yet done or failed.
 std::vector<int> unfinished_runs(const Plan& plan) {
   std::vector<int> ids;
@@ -168,6 +176,7 @@ int command_run(const std::string& file, const std::vector<std::string>& options
   const Plan plan = load_plan(file);
   if (workers < 0) workers = plan.campaign.workers;
   if (workers <= 0) workers = int(std::max(1u, std::thread::hardware_concurrency()));
+  check_run_folders(plan);
   const std::vector<int> ids = unfinished_runs(plan);
   std::cout << "vescampaign: campaign " << plan.campaign.name << ", " << plan.runs.size()
             << " runs, " << ids.size() << " to execute"
@@ -183,6 +192,7 @@ int command_run(const std::string& file, const std::vector<std::string>& options
 
 int command_status(const std::string& file) {
   const Plan plan = load_plan(file);
+  check_run_folders(plan);
   const std::vector<RunState> states = read_run_states(plan);
   std::cout << "campaign " << plan.campaign.name << ": " << progress_counts(plan, 0) << "\n";
   for (std::size_t i = 0; i < states.size(); ++i)
@@ -207,6 +217,7 @@ int command_rerun(const std::string& file, const std::string& id_text) {
 
 int command_task(const std::string& file, const std::string& chunk_text) {
   const Plan plan = load_plan(file);
+  check_run_folders(plan);
   install_stop_signal_handlers();
   for (int id : chunk_runs(plan, parse_count(chunk_text, "task K"))) {
     if (g_stop_requested.load()) return kExitInterrupted;

@@ -152,6 +152,7 @@ RunOutcome execute_run(const Plan& plan, const PlannedRun& run) {
   if (before.status == RunStatus::kDone) return RunOutcome::kDone;
   if (before.status == RunStatus::kFailed) return RunOutcome::kFailed;
   fs::create_directories(folder);
+  if (!fs::exists(folder + "/command")) write_text_file(folder + "/command", run_command_text(plan, run) + "\n");
   if (!run.invalid_reason.empty()) {
     write_run_failed(folder, run.invalid_reason);
     return RunOutcome::kFailed;

@@ -66,6 +66,14 @@ RunState read_run_state(const std::string& folder, const std::vector<std::string
   return s;
 }
 
+std::string folder_mismatch(const std::string& folder, const std::string& command) {
+  std::ifstream in(folder + "/command");
+  std::string stored;
+  if (!in || !std::getline(in, stored) || stored == command) return "";
+  return folder + " holds a run with other options (" + stored +
+         "); the campaign file changed: give it another output_dir, or delete the folder";
+}
+
 void write_run_done(const std::string& folder, const std::vector<std::string>& names,
                     const std::vector<double>& values) {
   std::string text;

@@ -20,7 +20,8 @@ set(campaign_domains_slurm16 135 142)  # the same campaign file as local16, run 
 set(campaign_domains_resume 143 146)
 set(campaign_domains_failures 147 150)
 set(campaign_domains_cli 151 152)
-foreach(scenario local16 slurm16 resume failures cli)
+set(campaign_domains_lockstep 153 156)
+foreach(scenario local16 slurm16 resume failures lockstep cli)
   add_test(NAME campaign_system_${scenario}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_system.sh ${scenario}
                    $<TARGET_FILE:vescampaign> ${PROJECT_SOURCE_DIR}/scripts/slurm-local

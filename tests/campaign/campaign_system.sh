@@ -12,6 +12,8 @@
 #             the same command continues it from its checkpoint to the same bytes.
 #   failures  a run refused at plan time (bad option value) and one failing in sim_node (no
 #             solar wind data): both listed with their messages, the others finish; rerun.
+#   lockstep  2 runs side by side, each a sim_node + flight_node pair in lock-step on its own
+#             domain id and partition: the same time series as the in-process runs.
 #   cli       --help, command and option typos, campaign file errors (FILE:LINE, nearest
 #             name), the plan of the 16-run campaign.
 # Real solar wind: OMNI_DIR/2020/OMNI_HIGH_RES_1min_202001.csv (the shared data the tests use)
@@ -189,6 +191,27 @@ case $scenario in
     [ "$rc" = 3 ] && [ "$(field "$table" 1 status)" = failed ] || fail "rerun of a failing run"
     [ "$(field "$table" 0 status)" = done ] || fail "run 0 lost by a rerun"
     echo "PASS: bad runs failed with their messages, the others finished"
+    ;;
+
+  lockstep)
+    rm -rf "$work/lockstep" && mkdir -p "$work/lockstep" && cd "$work/lockstep"
+    write_campaign free.campaign free 900 "seed = 1, 2" "yyyymmdd = 20200112"
+    write_campaign lockstep.campaign lockstep 900 "seed = 1, 2" "yyyymmdd = 20200112"
+    sed -i 's/^\[campaign\]/[campaign]\nflight = lockstep/' lockstep.campaign
+    "$vc" run free.campaign --workers 2 > free.log 2>&1 || { cat free.log; fail "in-process runs"; }
+    "$vc" run lockstep.campaign --workers 2 > lockstep.log 2>&1 || { cat lockstep.log; fail "lock-step runs"; }
+    for id in 0000 0001; do
+      grep -q "pacing lockstep" out_lockstep/runs/$id/sim_node.log || fail "run $id not in lock-step"
+      cmp out_free/runs/$id/run.csv out_lockstep/runs/$id/run.csv || fail "run $id: lock-step differs"
+    done
+    # A changed campaign file does not take over the runs of another one.
+    sed -i 's/^tmax = 900/tmax = 901/' free.campaign
+    rc=0
+    "$vc" run free.campaign > changed.log 2>&1 || rc=$?
+    [ "$rc" = 2 ] && grep -q "holds a run with other options" changed.log || { cat changed.log; fail "changed campaign"; }
+    contains "flight_node --algorithm spin_control --domain_id $((d0 + 1)) --partition test_campaign_lockstep_$$_1" \
+      field out_lockstep/summary.csv 1 command || fail "run 1's command has not its own flight_node"
+    echo "PASS: lock-step pairs on their own domains and partitions, bitwise the in-process runs"
     ;;
 
   cli)
