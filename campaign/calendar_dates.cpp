@@ -3,12 +3,16 @@
 namespace ves::campaign {
 namespace {
 
-bool leap(long long y) { return (y % 4 == 0 && y % 100 != 0) || y % 400 == 0; }
+bool leap(long long y) {
+  return (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
+}
 int month_days(long long y, int m) {
   static const int days[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
   return m == 2 && leap(y) ? 29 : days[m - 1];
 }
-long long year_days(long long y) { return leap(y) ? 366 : 365; }
+long long year_days(long long y) {
+  return leap(y) ? 366 : 365;
+}
 
 }  // namespace
 

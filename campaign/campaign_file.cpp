@@ -20,9 +20,8 @@ namespace fs = std::filesystem;
 
 const std::vector<std::string> kSections = {"campaign", "base", "vary", "random"};
 const std::vector<std::string> kCampaignKeys = {
-    "name",     "output_dir", "workers",     "domain_ids",    "partition",   "flight",
-    "algorithm", "keep",      "summary",     "sim_node",      "flight_node", "plots",
-    "slurm_options", "slurm_chunk"};
+    "name", "output_dir", "workers",  "domain_ids",  "partition", "flight",        "algorithm",
+    "keep", "summary",    "sim_node", "flight_node", "plots",     "slurm_options", "slurm_chunk"};
 // sim_node options the campaign sets for every run itself.
 const std::vector<std::string> kReservedOptions = {"output",    "restore", "domain_id",
                                                    "partition", "pacing",  "algorithm"};
@@ -150,8 +149,10 @@ std::vector<std::string> expand_axis(const io::OptionSpec& spec, const std::stri
     const long long from = whole_number(words[1], what + " FROM", origin);
     const long long to = whole_number(words[2], what + " TO", origin);
     const long long step = whole_number(words[3], what + " DAYS", origin);
-    if (!io::is_valid_yyyymmdd(from)) fail(origin, what + ": FROM " + words[1] + " is not a date YYYYMMDD");
-    if (!io::is_valid_yyyymmdd(to)) fail(origin, what + ": TO " + words[2] + " is not a date YYYYMMDD");
+    if (!io::is_valid_yyyymmdd(from))
+      fail(origin, what + ": FROM " + words[1] + " is not a date YYYYMMDD");
+    if (!io::is_valid_yyyymmdd(to))
+      fail(origin, what + ": TO " + words[2] + " is not a date YYYYMMDD");
     if (step < 1) fail(origin, what + ": DAYS must be at least 1");
     if (to < from) fail(origin, what + ": TO is before FROM");
     std::vector<std::string> out;
@@ -247,8 +248,7 @@ void parse_random_line(CampaignFile& c, const SettingLine& s) {
   d.option = spec.name;
   d.origin = s.origin;
   if (w.size() != 3 || (w[0] != "uniform" && w[0] != "normal"))
-    fail(s.origin, "[random] " + spec.name +
-                       ": expected 'uniform LOW HIGH' or 'normal MEAN SD'" +
+    fail(s.origin, "[random] " + spec.name + ": expected 'uniform LOW HIGH' or 'normal MEAN SD'" +
                        (w.empty() ? "" : did_you_mean(w[0], {"uniform", "normal"})));
   d.kind = w[0] == "uniform" ? Dispersion::Kind::kUniform : Dispersion::Kind::kNormal;
   d.a = number(w[1], "[random] " + spec.name, s.origin);
@@ -276,8 +276,8 @@ CampaignFile parse_campaign_text(const std::string& text, const std::string& pat
   c.last_domain_id = 199;
   c.flight_algorithm = "spin_control";
   c.keep = {"csv", "events", "log"};
-  c.summary = {"final_delta_v", "min_root_tension", "max_root_tension", "spin_period_drift",
-               "slack_events", "fault_recovery_time"};
+  c.summary = {"final_delta_v",     "min_root_tension", "max_root_tension",
+               "spin_period_drift", "slack_events",     "fault_recovery_time"};
 
   std::istringstream in(text);
   std::string line, section;
@@ -313,7 +313,8 @@ CampaignFile parse_campaign_text(const std::string& text, const std::string& pat
     if (eq == std::string::npos) fail(origin, "expected 'name = value'");
     SettingLine s{trim(content.substr(0, eq)), trim(content.substr(eq + 1)), origin};
     if (s.name.empty()) fail(origin, "missing name before '='");
-    if (section.empty()) fail(origin, "'" + s.name + "' is outside a section; start with [campaign]");
+    if (section.empty())
+      fail(origin, "'" + s.name + "' is outside a section; start with [campaign]");
     const std::string key = section + "." + s.name;
     if (contains(seen, key)) fail(origin, "[" + section + "] " + s.name + " is given twice");
     seen.push_back(key);

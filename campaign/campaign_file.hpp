@@ -61,9 +61,9 @@ struct CampaignFile {
   std::string output_dir;  // absolute; default FOLDER/NAME
   int workers = 0;         // local runner default (0: the number of cores)
   int first_domain_id = 0, last_domain_id = 0;  // runs take domain ids in this range
-  std::string partition;   // DDS partition prefix; each run appends _ID
+  std::string partition;                        // DDS partition prefix; each run appends _ID
   FlightPlacement flight = FlightPlacement::kInProcess;
-  std::string flight_algorithm;  // built-in name or shared library ("none": no algorithm)
+  std::string flight_algorithm;      // built-in name or shared library ("none": no algorithm)
   std::vector<std::string> keep;     // outputs kept per run: csv nc events log checkpoint
   std::vector<std::string> summary;  // summary quantities (summary_quantities.hpp)
   std::string sim_node;              // program paths ("" : found next to vescampaign)
@@ -75,7 +75,7 @@ struct CampaignFile {
   std::vector<SettingLine> base;  // [base], in file order
   std::vector<Axis> axes;         // [vary], in file order
   std::vector<Dispersion> dispersions;
-  int draws = 0;               // [random] draws (0: no random section)
+  int draws = 0;  // [random] draws (0: no random section)
   std::uint64_t random_seed = 0;
 };
 

@@ -112,9 +112,9 @@ Plan make_plan(const CampaignFile& c, const Programs& programs) {
         origins.push_back(c.axes[i].origin);
       }
       for (std::size_t i = 0; i < c.dispersions.size(); ++i) {
-        const NamedValue nv{c.dispersions[i].option,
-                            exact_number_text(draw_value(c.dispersions[i], c.random_seed, draw,
-                                                         int(i)))};
+        const NamedValue nv{
+            c.dispersions[i].option,
+            exact_number_text(draw_value(c.dispersions[i], c.random_seed, draw, int(i)))};
         run.parameters.push_back(nv);
         run.options.push_back(nv);
         origins.push_back(c.dispersions[i].origin + " (draw " + std::to_string(draw) + ")");
@@ -125,9 +125,11 @@ Plan make_plan(const CampaignFile& c, const Programs& programs) {
       run.invalid_reason = check_run_options(run.options, origins);
       if (run.invalid_reason.empty() && c.flight == FlightPlacement::kLockstep) {
         for (const NamedValue& o : run.options)
-          if ((o.first == "model" && !o.second.empty()) || (o.first == "engine" && o.second == "bodies"))
-            run.invalid_reason = "flight = lockstep needs the string engine (a Lua model has no "
-                                 "flight interface)";
+          if ((o.first == "model" && !o.second.empty()) ||
+              (o.first == "engine" && o.second == "bodies"))
+            run.invalid_reason =
+                "flight = lockstep needs the string engine (a Lua model has no "
+                "flight interface)";
       }
       plan.runs.push_back(run);
     }
@@ -145,8 +147,10 @@ std::vector<std::string> sim_node_arguments(const Plan& plan, const PlannedRun& 
                                             bool restore_from_checkpoint) {
   const bool lockstep = plan.campaign.flight == FlightPlacement::kLockstep;
   std::vector<std::string> args = {plan.programs.sim_node};
-  if (restore_from_checkpoint) args.push_back("--restore=run.checkpoint.nc");
-  else args.push_back("--output=run");
+  if (restore_from_checkpoint)
+    args.push_back("--restore=run.checkpoint.nc");
+  else
+    args.push_back("--output=run");
   args.push_back("--domain_id=" + std::to_string(run.domain_id));
   args.push_back("--partition=" + run.partition);
   args.push_back(std::string("--pacing=") + (lockstep ? "lockstep" : "free"));
@@ -157,9 +161,16 @@ std::vector<std::string> sim_node_arguments(const Plan& plan, const PlannedRun& 
 }
 
 std::vector<std::string> flight_node_arguments(const Plan& plan, const PlannedRun& run) {
-  return {plan.programs.flight_node, "--algorithm", plan.campaign.flight_algorithm,
-          "--domain_id", std::to_string(run.domain_id), "--partition", run.partition,
-          "--wait-timeout", "120", "--quiet"};
+  return {plan.programs.flight_node,
+          "--algorithm",
+          plan.campaign.flight_algorithm,
+          "--domain_id",
+          std::to_string(run.domain_id),
+          "--partition",
+          run.partition,
+          "--wait-timeout",
+          "120",
+          "--quiet"};
 }
 
 std::string run_command_text(const Plan& plan, const PlannedRun& run) {
@@ -178,8 +189,7 @@ std::string plan_text(const Plan& plan) {
   if (invalid > 0) out << " (" << invalid << " with options sim_node refuses, below)";
   out << "\n  file       " << c.path << "\n  outputs    " << c.output_dir << "/runs/NNNN\n";
   out << "  flight     "
-      << (c.flight == FlightPlacement::kLockstep ? "lockstep, a flight_node per run"
-                                                 : "in-process")
+      << (c.flight == FlightPlacement::kLockstep ? "lockstep, a flight_node per run" : "in-process")
       << ", algorithm " << c.flight_algorithm << "\n";
   out << "  DDS        domain ids " << c.first_domain_id << "-" << c.last_domain_id
       << ", partitions " << c.partition << "_ID\n";
@@ -199,7 +209,8 @@ std::string plan_text(const Plan& plan) {
     out << "\n";
     if (!r.invalid_reason.empty()) out << "        REFUSED: " << r.invalid_reason << "\n";
   }
-  if (!plan.runs.empty()) out << "\nrun 0000 alone:\n  " << run_command_text(plan, plan.runs[0]) << "\n";
+  if (!plan.runs.empty())
+    out << "\nrun 0000 alone:\n  " << run_command_text(plan, plan.runs[0]) << "\n";
   return out.str();
 }
 

@@ -26,7 +26,9 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-void on_stop_signal(int) { g_stop_requested.store(true); }
+void on_stop_signal(int) {
+  g_stop_requested.store(true);
+}
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -144,8 +146,8 @@ bool run_locally(const Plan& plan, const std::vector<int>& ids, int workers) {
   }
   if (g_stop_requested.load() && !stopping) terminate_running_children();
   for (std::thread& t : threads) t.join();
-  std::cout << "vescampaign: " << progress_counts(plan, 0) << ", " << finished.load()
-            << " runs in " << clock_text(seconds_since(t0)) << std::endl;
+  std::cout << "vescampaign: " << progress_counts(plan, 0) << ", " << finished.load() << " runs in "
+            << clock_text(seconds_since(t0)) << std::endl;
   return !g_stop_requested.load();
 }
 
@@ -166,35 +168,51 @@ bool run_on_slurm(const Plan& plan, const std::vector<int>& ids, const SlurmSubm
   for (int k : chunks) array += (array.empty() ? "" : ",") + std::to_string(k);
   const std::string slurm_dir = plan.campaign.output_dir + "/slurm";
   fs::create_directories(slurm_dir);
-  // Each task: this program's `task` command on one chunk. The job is requeued when a node
-  // fails or the task is preempted; the task then continues its runs from their checkpoints.
-  const std::string task = shell_word(how.vescampaign) + " task " + shell_word(how.campaign_file) +
-                           " $SLURM_ARRAY_TASK_ID";
-  const std::string sbatch = "sbatch --parsable --requeue --job-name=" +
-                             shell_word("vescampaign_" + plan.campaign.name) + " --array=" + array +
-                             " --cpus-per-task=1 --output=" + shell_word(slurm_dir + "/task_%A_%a.out") +
-                             " " + plan.campaign.slurm_options + " --wrap=" + shell_word(task) +
-                             " 2>&1";
-  const double submitted_unix =
-      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  const std::string job_name = "vescampaign_" + plan.campaign.name;
+  // A job of this campaign still queued or running (an earlier `run --slurm` that stopped
+  // waiting): follow it instead of submitting its runs twice.
   int status = 0;
-  std::string job = command_output(sbatch, status);
+  std::string job = command_output(
+      "squeue -h --me -n " + shell_word(job_name) + " -o '%F' 2>/dev/null | head -n 1", status);
   while (!job.empty() && (job.back() == '\n' || job.back() == ' ')) job.pop_back();
-  if (status != 0 || job.empty() || job.find_first_not_of("0123456789;") != std::string::npos)
-    throw std::runtime_error("sbatch failed (exit status " + std::to_string(status) + "): " + job +
-                             "\n  command: " + sbatch);
-  job = job.substr(0, job.find(';'));
-  write_text_file(slurm_dir + "/job_" + job + ".submitted_unix",
-                  std::to_string(submitted_unix) + "\n");
-  std::cout << "vescampaign: submitted Slurm job " << job << " (array " << array << ", "
-            << ids.size() << " runs); task logs in " << slurm_dir << std::endl;
+  double submitted_unix = 0;
+  if (!job.empty() && job.find_first_not_of("0123456789") == std::string::npos) {
+    std::cout << "vescampaign: following Slurm job " << job
+              << " of this campaign, still queued or running" << std::endl;
+  } else {
+    job.clear();
+  }
+  if (job.empty()) {
+    // Each task: this program's `task` command on one chunk. The job is requeued when a node
+    // fails or the task is preempted; the task then continues its runs from their checkpoints.
+    const std::string task = shell_word(how.vescampaign) + " task " +
+                             shell_word(how.campaign_file) + " $SLURM_ARRAY_TASK_ID";
+    const std::string sbatch =
+        "sbatch --parsable --requeue --job-name=" + shell_word(job_name) + " --array=" + array +
+        " --cpus-per-task=1 --output=" + shell_word(slurm_dir + "/task_%A_%a.out") + " " +
+        plan.campaign.slurm_options + " --wrap=" + shell_word(task) + " 2>&1";
+    submitted_unix =
+        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    job = command_output(sbatch, status);
+    while (!job.empty() && (job.back() == '\n' || job.back() == ' ')) job.pop_back();
+    if (status != 0 || job.empty() || job.find_first_not_of("0123456789;") != std::string::npos)
+      throw std::runtime_error("sbatch failed (exit status " + std::to_string(status) +
+                               "): " + job + "\n  command: " + sbatch);
+    job = job.substr(0, job.find(';'));
+    write_text_file(slurm_dir + "/job_" + job + ".submitted_unix",
+                    std::to_string(submitted_unix) + "\n");
+    std::cout << "vescampaign: submitted Slurm job " << job << " (array " << array << ", "
+              << ids.size() << " runs); task logs in " << slurm_dir << std::endl;
+  }
   const auto t0 = Clock::now();
   std::string last;
+  int empty_polls = 0;  // squeue answers without a task of the job, in a row
   while (true) {
     if (g_stop_requested.load()) {
-      std::cerr << "vescampaign: stopped waiting; Slurm job " << job
-                << " keeps running (scancel " << job << " to stop it, `vescampaign status` "
-                   "to follow it)\n";
+      std::cerr << "vescampaign: stopped waiting; Slurm job " << job << " keeps running (scancel "
+                << job
+                << " to stop it, `vescampaign status` "
+                   "to follow it, the same `run --slurm` to wait for it again)\n";
       return false;
     }
     const std::string queued =
@@ -209,7 +227,19 @@ bool run_on_slurm(const Plan& plan, const std::vector<int>& ids, const SlurmSubm
                              std::to_string(queued_tasks) + " tasks queued or running)";
     if (line != last) std::cout << "vescampaign: " << line << std::endl;
     last = line;
-    if (queued_tasks == 0) break;
+    // Over when squeue (answering) lists no task of the job: every run has its end status, or
+    // it says so three times in a row (a job just submitted may not be listed at once; a
+    // failed squeue says nothing).
+    if (status == 0 && queued_tasks == 0) {
+      bool all_ended = true;
+      for (int id : ids)
+        all_ended = all_ended &&
+                    read_run_state(run_folder(plan, id), {}).status != RunStatus::kPending &&
+                    read_run_state(run_folder(plan, id), {}).status != RunStatus::kPartial;
+      if (all_ended || ++empty_polls >= 3) break;
+    } else {
+      empty_polls = 0;
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
   }
   // Submission to the start of the first task: Slurm's scheduling latency.
@@ -220,7 +250,7 @@ bool run_on_slurm(const Plan& plan, const std::vector<int>& ids, const SlurmSubm
     if (in >> t) first_start = std::min(first_start, t);
   }
   std::cout << "vescampaign: Slurm job " << job << " ended after " << clock_text(seconds_since(t0));
-  if (first_start < 1e300)
+  if (first_start < 1e300 && submitted_unix > 0)
     std::printf("; first task started %.2f s after submission", first_start - submitted_unix);
   std::cout << std::endl;
   return true;

@@ -6,6 +6,8 @@
 //   vescampaign status FILE                       progress, failed runs with their errors
 //   vescampaign task FILE K                       one Slurm array task (chunk K); run --slurm
 //                                                 submits these
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -118,7 +120,8 @@ int list_failed(const Plan& plan, const std::vector<RunState>& states) {
   int failed = 0;
   for (std::size_t i = 0; i < states.size(); ++i) {
     if (states[i].status != RunStatus::kFailed) continue;
-    if (failed++ == 0) std::cout << "failed runs (fix the cause, then `vescampaign rerun FILE ID`):\n";
+    if (failed++ == 0)
+      std::cout << "failed runs (fix the cause, then `vescampaign rerun FILE ID`):\n";
     std::cout << "  " << plan.runs[i].id << ": " << states[i].error << "\n";
   }
   return failed;
@@ -138,6 +141,16 @@ void check_run_folders(const Plan& plan) {
     const std::string why = folder_mismatch(run_folder(plan, r.id), run_command_text(plan, r));
     if (!why.empty()) throw UsageError(why);
   }
+}
+
+// Holds OUTPUT_DIR/.vescampaign.lock for the rest of the process: one `run` / `rerun` of a
+// campaign at a time (two would execute the same runs twice).
+void lock_campaign(const Plan& plan) {
+  fs::create_directories(plan.campaign.output_dir);
+  const std::string path = plan.campaign.output_dir + "/.vescampaign.lock";
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0 || ::flock(fd, LOCK_EX | LOCK_NB) != 0)
+    throw UsageError("another vescampaign is running this campaign (" + path + " is locked)");
 }
 
 // The runs not yet done or failed.
@@ -167,8 +180,7 @@ int command_run(const std::string& file, const std::vector<std::string>& options
       workers = parse_count(v, "--workers");
       if (workers < 1) throw UsageError("--workers must be at least 1");
     } else {
-      const ves::io::NearestName near =
-          ves::io::nearest_name(options[i], {"--workers", "--slurm"});
+      const ves::io::NearestName near = ves::io::nearest_name(options[i], {"--workers", "--slurm"});
       throw UsageError("run: unknown option '" + options[i] + "'" +
                        (near.distance <= 3 ? "; did you mean '" + near.name + "'?" : ""));
     }
@@ -177,6 +189,7 @@ int command_run(const std::string& file, const std::vector<std::string>& options
   if (workers < 0) workers = plan.campaign.workers;
   if (workers <= 0) workers = int(std::max(1u, std::thread::hardware_concurrency()));
   check_run_folders(plan);
+  lock_campaign(plan);
   const std::vector<int> ids = unfinished_runs(plan);
   std::cout << "vescampaign: campaign " << plan.campaign.name << ", " << plan.runs.size()
             << " runs, " << ids.size() << " to execute"
@@ -207,6 +220,7 @@ int command_rerun(const std::string& file, const std::string& id_text) {
   if (id >= int(plan.runs.size()))
     throw UsageError("rerun: no run " + id_text + " (the campaign has runs 0-" +
                      std::to_string(plan.runs.size() - 1) + ")");
+  lock_campaign(plan);
   fs::remove_all(run_folder(plan, id));
   install_stop_signal_handlers();
   std::cout << "vescampaign: run " << id << ": " << run_command_text(plan, plan.runs[size_t(id)])

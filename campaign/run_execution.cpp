@@ -27,9 +27,9 @@ namespace fs = std::filesystem;
 std::mutex g_children_mutex;
 std::set<pid_t> g_children;
 
-// Starts ARGS in FOLDER with stdout appended to LOG_PATH and stderr to ERR_PATH. The child gets SIGTERM
-// when the thread that started it ends (the worker, or vescampaign itself killed), so no run
-// outlives its campaign process; sim_node answers it with a checkpoint.
+// Starts ARGS in FOLDER with stdout appended to LOG_PATH and stderr to ERR_PATH. The child gets
+// SIGTERM when the thread that started it ends (the worker, or vescampaign itself killed), so no
+// run outlives its campaign process; sim_node answers it with a checkpoint.
 pid_t spawn(const std::vector<std::string>& args, const std::string& folder,
             const std::string& log_path, const std::string& err_path) {
   std::vector<char*> argv;
@@ -152,7 +152,8 @@ RunOutcome execute_run(const Plan& plan, const PlannedRun& run) {
   if (before.status == RunStatus::kDone) return RunOutcome::kDone;
   if (before.status == RunStatus::kFailed) return RunOutcome::kFailed;
   fs::create_directories(folder);
-  if (!fs::exists(folder + "/command")) write_text_file(folder + "/command", run_command_text(plan, run) + "\n");
+  if (!fs::exists(folder + "/command"))
+    write_text_file(folder + "/command", run_command_text(plan, run) + "\n");
   if (!run.invalid_reason.empty()) {
     write_run_failed(folder, run.invalid_reason);
     return RunOutcome::kFailed;
@@ -168,16 +169,16 @@ RunOutcome execute_run(const Plan& plan, const PlannedRun& run) {
                                      .count()) +
                       "\n");
   const std::vector<std::string> sim_args = sim_node_arguments(plan, run, resume);
-  std::string header = resume ? "=== vescampaign: continuing from run.checkpoint.nc:"
-                              : "=== vescampaign: starting:";
+  std::string header =
+      resume ? "=== vescampaign: continuing from run.checkpoint.nc:" : "=== vescampaign: starting:";
   for (const std::string& a : sim_args) header += " " + a;
   append_line(sim_log, header);
 
   pid_t flight = -1;
   if (plan.campaign.flight == FlightPlacement::kLockstep) {
     append_line(flight_log, "=== vescampaign: starting flight_node");
-    flight = spawn(flight_node_arguments(plan, run), folder, flight_log,
-                   folder + "/flight_node.err");
+    flight =
+        spawn(flight_node_arguments(plan, run), folder, flight_log, folder + "/flight_node.err");
   }
   const int status = wait_for(spawn(sim_args, folder, sim_log, sim_err));
   // flight_node ends by itself when sim_node says "finished"; a lost one is stopped.
@@ -187,11 +188,11 @@ RunOutcome execute_run(const Plan& plan, const PlannedRun& run) {
   }
 
   if (WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) >= 128)) {
-    append_line(sim_log, "=== vescampaign: interrupted (" +
-                             (WIFSIGNALED(status)
-                                  ? std::string("signal ") + std::to_string(WTERMSIG(status))
-                                  : "exit code " + std::to_string(WEXITSTATUS(status))) +
-                             "); the next `vescampaign run` continues it");
+    append_line(sim_log,
+                "=== vescampaign: interrupted (" +
+                    (WIFSIGNALED(status) ? std::string("signal ") + std::to_string(WTERMSIG(status))
+                                         : "exit code " + std::to_string(WEXITSTATUS(status))) +
+                    "); the next `vescampaign run` continues it");
     return RunOutcome::kInterrupted;
   }
   if (WEXITSTATUS(status) != 0) {
@@ -200,9 +201,9 @@ RunOutcome execute_run(const Plan& plan, const PlannedRun& run) {
     return RunOutcome::kFailed;
   }
   try {
-    const std::vector<double> q = compute_summary_quantities(
-        plan.campaign.summary, folder + "/run.csv", folder + "/run.events.csv",
-        target_spin_period_s(run));
+    const std::vector<double> q =
+        compute_summary_quantities(plan.campaign.summary, folder + "/run.csv",
+                                   folder + "/run.events.csv", target_spin_period_s(run));
     drop_unkept_outputs(folder, plan.campaign.keep);
     write_run_done(folder, plan.campaign.summary, q);
     return RunOutcome::kDone;

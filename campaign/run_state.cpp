@@ -17,10 +17,14 @@ namespace fs = std::filesystem;
 
 const char* run_status_name(RunStatus s) {
   switch (s) {
-    case RunStatus::kPending: return "pending";
-    case RunStatus::kPartial: return "partial";
-    case RunStatus::kDone: return "done";
-    case RunStatus::kFailed: return "failed";
+    case RunStatus::kPending:
+      return "pending";
+    case RunStatus::kPartial:
+      return "partial";
+    case RunStatus::kDone:
+      return "done";
+    case RunStatus::kFailed:
+      return "failed";
   }
   return "?";
 }

@@ -20,7 +20,7 @@ const char* run_status_name(RunStatus s);
 
 struct RunState {
   RunStatus status = RunStatus::kPending;
-  std::string error;             // kFailed: the message
+  std::string error;               // kFailed: the message
   std::vector<double> quantities;  // kDone: in the order asked for
 };
 

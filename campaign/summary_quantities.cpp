@@ -59,7 +59,8 @@ Series read_series(const std::string& path) {
     for (std::size_t i = 0; i < fields.size(); ++i)
       s.columns[i].push_back(std::strtod(fields[i].c_str(), nullptr));
   }
-  if (!s.column("time")) throw std::runtime_error("the time series " + path + " has no time column");
+  if (!s.column("time"))
+    throw std::runtime_error("the time series " + path + " has no time column");
   return s;
 }
 

@@ -23,8 +23,8 @@ const std::vector<QuantitySpec>& summary_quantity_specs();
 const QuantitySpec* find_summary_quantity(const std::string& name);
 
 // The values of `names` (each a summary_quantity_specs() name) for the run whose outputs are
-// CSV_PATH and EVENTS_PATH; TARGET_SPIN_PERIOD_S is the run's spinperiod option. Throws std::runtime_error when the CSV cannot be read or has no
-// time column.
+// CSV_PATH and EVENTS_PATH; TARGET_SPIN_PERIOD_S is the run's spinperiod option. Throws
+// std::runtime_error when the CSV cannot be read or has no time column.
 std::vector<double> compute_summary_quantities(const std::vector<std::string>& names,
                                                const std::string& csv_path,
                                                const std::string& events_path,

@@ -101,7 +101,8 @@ void write_netcdf(const Plan& plan, const std::vector<RunState>& states, const s
   for (std::size_t p = 0; p < param_vars.size(); ++p) {
     if (numeric_parameter(plan, p)) {
       std::vector<double> v;
-      for (const PlannedRun& r : plan.runs) v.push_back(std::strtod(r.parameters[p].second.c_str(), nullptr));
+      for (const PlannedRun& r : plan.runs)
+        v.push_back(std::strtod(r.parameters[p].second.c_str(), nullptr));
       if (n > 0) check(nc_put_var_double(nc, param_vars[p], v.data()), part, "nc_put_var_double");
     } else {
       std::vector<std::string> v;
@@ -128,7 +129,8 @@ std::vector<RunState> read_run_states(const Plan& plan) {
   return states;
 }
 
-std::vector<std::string> write_summary_table(const Plan& plan, const std::vector<RunState>& states) {
+std::vector<std::string> write_summary_table(const Plan& plan,
+                                             const std::vector<RunState>& states) {
   const std::string dir = plan.campaign.output_dir;
   fs::create_directories(dir);
   std::ostringstream csv;
@@ -164,7 +166,8 @@ std::string write_summary_plots(const Plan& plan, const std::vector<RunState>& s
     if (states[i].status != RunStatus::kDone) continue;
     ++rows;
     for (std::size_t p : numeric) data << plan.runs[i].parameters[p].second << " ";
-    for (double v : states[i].quantities) data << (std::isfinite(v) ? exact_number_text(v) : "?") << " ";
+    for (double v : states[i].quantities)
+      data << (std::isfinite(v) ? exact_number_text(v) : "?") << " ";
     data << "\n";
   }
   if (rows == 0) return "plots: none (no finished run)";
@@ -203,8 +206,7 @@ std::string write_summary_plots(const Plan& plan, const std::vector<RunState>& s
     }
   }
   write_text_file(dir + "/plots.gp", gp.str());
-  const std::string command =
-      "gnuplot '" + dir + "/plots.gp' > '" + dir + "/gnuplot.log' 2>&1";
+  const std::string command = "gnuplot '" + dir + "/plots.gp' > '" + dir + "/gnuplot.log' 2>&1";
   if (std::system("command -v gnuplot > /dev/null 2>&1") != 0)
     return "plots: gnuplot not found (install gnuplot-nox); script left in " + dir + "/plots.gp";
   if (std::system(command.c_str()) != 0)

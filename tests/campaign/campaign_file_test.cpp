@@ -68,8 +68,9 @@ TEST(file, ErrorsNameTheLineAndTheNearestName) {
   EXPECT_EQ(error_of("[campaign]\n\n[vray]\n"),
             "/tmp/c/x.campaign:3: unknown section [vray]; did you mean 'vary'? (sections: "
             "[campaign] [base] [vary] [random])");
-  EXPECT_NE(error_of("[base]\nNww = 4\n").find("x.campaign:2: unknown sim_node option 'Nww'; did "
-                                               "you mean 'Nw'?"),
+  EXPECT_NE(error_of("[base]\nNww = 4\n")
+                .find("x.campaign:2: unknown sim_node option 'Nww'; did "
+                      "you mean 'Nw'?"),
             std::string::npos);
   EXPECT_NE(error_of("[campaign]\nworker = 2\n")
                 .find("x.campaign:2: unknown [campaign] setting 'worker'; did you mean 'workers'?"),

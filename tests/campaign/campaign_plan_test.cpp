@@ -65,7 +65,8 @@ TEST(plan, CombinationsAndEventScriptsAreCheckedToo) {
 
 TEST(plan, DrawsAreReproducibleAndFollowTheirDistribution) {
   const std::string text =
-      "[random]\ndraws = 400\nseed = 7\nspinperiod = uniform 0.5 0.75\nsensor_noise = normal 0.01 0.002\n";
+      "[random]\ndraws = 400\nseed = 7\nspinperiod = uniform 0.5 0.75\nsensor_noise = normal 0.01 "
+      "0.002\n";
   const Plan a = plan_of(text), b = plan_of(text);
   ASSERT_EQ(a.runs.size(), 400u);
   double sum = 0, sum2 = 0;
@@ -83,8 +84,9 @@ TEST(plan, DrawsAreReproducibleAndFollowTheirDistribution) {
   EXPECT_NEAR(mean, 0.01, 4 * 0.002 / 20);
   EXPECT_NEAR(sd, 0.002, 0.0003);
   EXPECT_EQ(a.runs[3].parameters[2], (NamedValue{"draw", "3"}));
-  EXPECT_NE(plan_of("[random]\ndraws = 2\nseed = 8\nspinperiod = uniform 0.5 0.75\n").runs[0].parameters,
-            a.runs[0].parameters);
+  EXPECT_NE(
+      plan_of("[random]\ndraws = 2\nseed = 8\nspinperiod = uniform 0.5 0.75\n").runs[0].parameters,
+      a.runs[0].parameters);
 }
 
 TEST(plan, CommandsRepeatTheRun) {
@@ -99,10 +101,10 @@ TEST(plan, CommandsRepeatTheRun) {
                       "vescampaign_c_0 --wait-timeout 120 --quiet & /bin/sim_node --output=run "
                       "--domain_id=100 --partition=vescampaign_c_0 --pacing=lockstep"),
             std::string::npos);
-  EXPECT_EQ(sim_node_arguments(p, p.runs[0], true),
-            (std::vector<std::string>{"/bin/sim_node", "--restore=run.checkpoint.nc",
-                                      "--domain_id=100", "--partition=vescampaign_c_0",
-                                      "--pacing=free"}));
+  EXPECT_EQ(
+      sim_node_arguments(p, p.runs[0], true),
+      (std::vector<std::string>{"/bin/sim_node", "--restore=run.checkpoint.nc", "--domain_id=100",
+                                "--partition=vescampaign_c_0", "--pacing=free"}));
 }
 
 }  // namespace

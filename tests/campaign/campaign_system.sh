@@ -7,7 +7,8 @@
 #             one run's command repeated on its own gives the same output bytes. Leaves the
 #             campaign in WORK_DIR/c16 for slurm16 (ctest fixture campaign16).
 #   slurm16   the same campaign file through a single-host Slurm cluster (scripts/slurm-local,
-#             started and stopped here, also on failure): the same summary.csv bytes.
+#             started and stopped here, also on failure): the same summary.csv bytes; a
+#             second `run --slurm` after Ctrl-C follows the job instead of submitting again.
 #   resume    a run's sim_node killed (SIGKILL) after a checkpoint, then vescampaign itself:
 #             the same command continues it from its checkpoint to the same bytes.
 #   failures  a run refused at plan time (bad option value) and one failing in sim_node (no
@@ -130,8 +131,21 @@ case $scenario in
     "$slurm_local" start "$cluster"
     export SLURM_CONF=$cluster/slurm.conf
     rm -rf out_c16
+    # Stop waiting for the job (Ctrl-C) once it is submitted; the same command follows the job
+    # instead of submitting it twice.
+    "$vc" run c16.campaign --slurm > slurm_first.log 2>&1 &
+    vc_pid=$!
+    for _ in $(seq 300); do
+      grep -q "submitted Slurm job" slurm_first.log && break
+      sleep 0.1
+    done
+    kill -INT "$vc_pid"
+    rc=0
+    wait "$vc_pid" || rc=$?
+    [ "$rc" = 130 ] || { cat slurm_first.log; fail "interrupted wait: exit status $rc, expected 130"; }
+    grep -q "keeps running" slurm_first.log || fail "no word that the job keeps running"
     "$vc" run c16.campaign --slurm | tee slurm.log
-    grep -q "first task started" slurm.log || fail "no Slurm start figure"
+    grep -q "following Slurm job" slurm.log || fail "the second run did not follow the job"
     [ "$(ls out_c16/slurm/task_*_*.out | wc -l)" = 16 ] || fail "not 16 Slurm array tasks"
     cmp out_c16/summary.csv reference_summary.csv || fail "Slurm summary.csv differs from the local one"
     echo "PASS: the Slurm campaign's summary.csv is the local one, byte for byte"

@@ -45,20 +45,20 @@ RunFiles write_run() {
 TEST(summary_quantities, KnownAnswers) {
   const RunFiles f = write_run();
   const std::vector<std::string> names = {
-      "final_time",       "final_delta_v",     "min_root_tension", "max_root_tension",
-      "final_spin_period", "spin_period_drift", "slack_events",     "tether_cuts",
-      "clamped_commands", "fault_recovery_time", "mean_thrust"};
+      "final_time",        "final_delta_v",       "min_root_tension", "max_root_tension",
+      "final_spin_period", "spin_period_drift",   "slack_events",     "tether_cuts",
+      "clamped_commands",  "fault_recovery_time", "mean_thrust"};
   const std::vector<double> q = compute_summary_quantities(names, f.csv, f.events, 100.0);
   EXPECT_EQ(q[0], 50);
-  EXPECT_DOUBLE_EQ(q[1], 5);    // |(3, 4, 0)|
-  EXPECT_EQ(q[2], 0);           // tether 0 at t = 10 (tether 1's zeros after its cut do not count)
+  EXPECT_DOUBLE_EQ(q[1], 5);  // |(3, 4, 0)|
+  EXPECT_EQ(q[2], 0);         // tether 0 at t = 10 (tether 1's zeros after its cut do not count)
   EXPECT_EQ(q[3], 0.9);
   EXPECT_NEAR(q[4], 100.5, 1e-9);
   EXPECT_NEAR(q[5], 0.5, 1e-9);
-  EXPECT_EQ(q[6], 1);           // tether 0 once; tether 1 was cut, not slack
+  EXPECT_EQ(q[6], 1);  // tether 0 once; tether 1 was cut, not slack
   EXPECT_EQ(q[7], 1);
   EXPECT_EQ(q[8], 1);
-  EXPECT_NEAR(q[9], 20, 1e-12);  // cut at 20, within 1 % of 100 s from t = 40 on
+  EXPECT_NEAR(q[9], 20, 1e-12);    // cut at 20, within 1 % of 100 s from t = 40 on
   EXPECT_TRUE(std::isnan(q[10]));  // no thrust columns
 }
 
