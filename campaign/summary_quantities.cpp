@@ -1,5 +1,6 @@
 #include "summary_quantities.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -22,6 +23,8 @@ constexpr double kRecoveryBand = 0.01;
 struct Series {
   std::vector<std::string> names;
   std::vector<std::vector<double>> columns;
+  std::size_t time_index = 0;  // read_series() makes sure there is a time column
+  const std::vector<double>& time() const { return columns[time_index]; }
   const std::vector<double>* column(const std::string& name) const {
     for (std::size_t i = 0; i < names.size(); ++i)
       if (names[i] == name) return &columns[i];
@@ -40,7 +43,9 @@ struct Series {
 Series read_series(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open the time series " + path);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ostringstream whole;
+  whole << in.rdbuf();
+  const std::string text = whole.str();
   Series s;
   std::size_t pos = 0;
   bool header = true;
@@ -59,8 +64,10 @@ Series read_series(const std::string& path) {
     for (std::size_t i = 0; i < fields.size(); ++i)
       s.columns[i].push_back(std::strtod(fields[i].c_str(), nullptr));
   }
-  if (!s.column("time"))
+  const auto time = std::find(s.names.begin(), s.names.end(), "time");
+  if (time == s.names.end())
     throw std::runtime_error("the time series " + path + " has no time column");
+  s.time_index = std::size_t(time - s.names.begin());
   return s;
 }
 
@@ -126,7 +133,7 @@ double mean_thrust(const Series& s) {
 // Min or max of the root tensions of the intact tethers over the records (NaN skipped).
 double root_tension_extreme(const Series& s, const std::vector<Event>& events, bool want_max) {
   const std::map<int, double> cut_at_s = cut_times(events);
-  const auto& time = *s.column("time");
+  const auto& time = s.time();
   const auto tethers = s.vector_columns("root_tension");
   double best = kNaN;
   for (std::size_t w = 0; w < tethers.size(); ++w)
@@ -159,7 +166,7 @@ double final_spin_period(const Series& s) {
 // have not been cut by then.
 double slack_events(const Series& s, const std::vector<Event>& events) {
   const std::map<int, double> cut_at_s = cut_times(events);
-  const auto& time = *s.column("time");
+  const auto& time = s.time();
   const auto tethers = s.vector_columns("root_tension");
   if (tethers.empty()) return kNaN;
   int count = 0;
@@ -189,7 +196,7 @@ double fault_recovery_time(const Series& s, const std::vector<Event>& events) {
   const std::vector<double> periods = spin_periods(s);
   const std::vector<double>* p = &periods;
   if (std::isnan(fault_s) || periods.empty()) return kNaN;
-  const auto& time = *s.column("time");
+  const auto& time = s.time();
   double reference = kNaN;
   for (std::size_t i = 0; i < time.size() && time[i] < fault_s; ++i)
     if (std::isfinite((*p)[i])) reference = (*p)[i];
@@ -243,7 +250,7 @@ std::vector<double> compute_summary_quantities(const std::vector<std::string>& n
   const std::vector<Event> events = read_events(events_path);
   std::vector<double> out;
   for (const std::string& n : names) {
-    const auto& time = *s.column("time");
+    const auto& time = s.time();
     if (n == "final_time")
       out.push_back(time.empty() ? kNaN : time.back());
     else if (n == "final_delta_v")
