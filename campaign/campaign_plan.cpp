@@ -8,6 +8,7 @@
 #include "io/event_script.hpp"
 #include "io/options.hpp"
 #include "physics/common/number_text.hpp"
+#include "shell_words.hpp"
 
 namespace ves::campaign {
 namespace {
@@ -59,22 +60,6 @@ std::string check_run_options(const std::vector<NamedValue>& options,
   } catch (const std::exception& e) {
     return e.what();
   }
-}
-
-// Single-quoted for sh when the word needs it.
-std::string shell_word(const std::string& w) {
-  if (!w.empty() && w.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                        "0123456789_-+=./,:@%") == std::string::npos)
-    return w;
-  std::string out = "'";
-  for (char c : w) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-std::string shell_line(const std::vector<std::string>& args) {
-  std::string out;
-  for (const std::string& a : args) out += (out.empty() ? "" : " ") + shell_word(a);
-  return out;
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 
 #include "run_execution.hpp"
 #include "run_state.hpp"
+#include "shell_words.hpp"
 
 namespace ves::campaign {
 
@@ -47,12 +48,6 @@ std::string eta_text(int finished_now, int left, double elapsed_s) {
   if (left == 0) return "0:00:00";
   if (finished_now == 0) return "?";
   return clock_text(elapsed_s / finished_now * left);
-}
-
-std::string shell_word(const std::string& w) {
-  std::string out = "'";
-  for (char c : w) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
 }
 
 // Runs a shell command, returns its stdout; sets STATUS to its exit status.
