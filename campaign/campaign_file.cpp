@@ -198,8 +198,8 @@ void parse_campaign_key(CampaignFile& c, const SettingLine& s) {
   } else if (s.name == "algorithm") {
     c.flight_algorithm = v.find('/') != std::string::npos ? resolve_path(c.folder, v) : v;
   } else if (s.name == "keep") {
-    c.keep.clear();
-    for (const std::string& k : split_list(v, s.origin)) {
+    c.keep.clear();  // empty: keep only the status and summary
+    for (const std::string& k : v.empty() ? std::vector<std::string>{} : split_list(v, s.origin)) {
       if (!contains(keepable_outputs(), k))
         fail(s.origin, "keep: unknown output '" + k + "'" + did_you_mean(k, keepable_outputs()) +
                            " (outputs: csv nc events log checkpoint)");

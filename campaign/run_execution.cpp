@@ -126,10 +126,13 @@ void drop_unkept_outputs(const std::string& folder, const std::vector<std::strin
     for (const char* f : {"/sim_node.log", "/sim_node.err", "/flight_node.log", "/flight_node.err"})
       fs::remove(folder + f, ec);
   }
-  if (!kept("checkpoint"))
+  if (!kept("checkpoint")) {
+    std::vector<fs::path> checkpoints;  // collected first: no removal while iterating
     for (const auto& entry : fs::directory_iterator(folder, ec))
       if (entry.path().filename().string().rfind("run.checkpoint", 0) == 0)
-        fs::remove(entry.path(), ec);
+        checkpoints.push_back(entry.path());
+    for (const fs::path& p : checkpoints) fs::remove(p, ec);
+  }
 }
 
 // The run's spinperiod option (its own value or the registry's default).
