@@ -48,6 +48,9 @@ else()
   set(FASTDDSGEN_FOUND TRUE)
 endif()
 ves_require(FASTDDSGEN_FOUND "fastddsgen" "fastddsgen")
+# Secure mode's preflight check (idl/dds_security.cpp); scripts/ves-pki needs the openssl command.
+find_package(OpenSSL QUIET)
+ves_require(OPENSSL_FOUND "OpenSSL" "libssl-dev")
 
 # --- GL: viewer_node only -----------------------------------------------------------------------
 if(NOT VES_FLIGHT_ONLY)

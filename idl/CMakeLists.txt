@@ -2,7 +2,7 @@
 #
 #   ves_messages  header-only plain C++ mirrors of the topics + clamping (no DDS)
 #   ves_idl       fastddsgen type support of vesvision.idl (generated into the build tree)
-#   ves_dds       participant/reader/writer helpers, SimBridge (sim side), FlightBridge
+#   ves_dds       participant/reader/writer helpers, secure mode, SimBridge (sim side), FlightBridge
 
 add_library(ves_messages INTERFACE)
 # sim_node: for physics/common/command_code.hpp only (the Table 2 return codes; a header without
@@ -40,9 +40,10 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/vesvision_qos.xml
 
 # --- ves_dds -----------------------------------------------------------------------------------
 add_library(ves_dds STATIC
-  dds_node.cpp dds_command_line.cpp dds_convert.cpp sim_bridge.cpp flight_bridge.cpp
+  dds_node.cpp dds_command_line.cpp dds_security.cpp dds_convert.cpp sim_bridge.cpp flight_bridge.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/qos_embedded.cpp)
 set_target_properties(ves_dds PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(ves_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ves_dds PUBLIC ves_messages ves_idl Threads::Threads)
+target_link_libraries(ves_dds PUBLIC ves_messages ves_idl Threads::Threads
+                      PRIVATE OpenSSL::Crypto)
 ves_target_warnings(ves_dds)

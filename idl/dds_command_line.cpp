@@ -9,7 +9,7 @@ namespace ves::dds {
 
 namespace {
 
-enum class DdsOption { kDomainId, kPartition, kProfile, kQosFile };
+enum class DdsOption { kDomainId, kPartition, kProfile, kQosFile, kSecurity };
 
 [[noreturn]] void bad_value(const std::string& option, const std::string& value,
                             const std::string& why) {
@@ -39,6 +39,7 @@ const std::vector<DdsOptionSpelling>& dds_option_spellings() {
       {"partition", ""},
       {"dds_profile", "profile"},
       {"qos_file", "qos-file"},
+      {"security", ""},
   };
   return spellings;
 }
@@ -72,6 +73,9 @@ bool take_dds_option(const std::vector<std::string>& args, std::size_t& i, DdsCo
     case DdsOption::kQosFile:
       config.qos_file = value;
       break;
+    case DdsOption::kSecurity:
+      config.security_dir = value;
+      break;
   }
   return true;
 }
@@ -89,7 +93,9 @@ std::string dds_options_usage() {
          defaults.profile +
          "] (also --profile)\n"
          "  --qos_file FILE        QoS XML file (default: the built-in idl/vesvision_qos.xml)\n"
-         "                         (also --qos-file)\n";
+         "                         (also --qos-file)\n"
+         "  --security DIR         secure mode (DDS Security): this role's folder made by\n"
+         "                         scripts/ves-pki (docs/security.md); empty: none\n";
 }
 
 }  // namespace ves::dds

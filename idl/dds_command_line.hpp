@@ -1,6 +1,6 @@
 // The DDS options of the vesvision programs on their command lines. All three programs spell
 // them as sim_node's option registry does (docs/cosimulation.md "DDS options"):
-//   --domain_id N   --partition NAME   --dds_profile NAME   --qos_file FILE
+//   --domain_id N   --partition NAME   --dds_profile NAME   --qos_file FILE   --security DIR
 // and accept the earlier flight_node / viewer_node spellings --domain, --profile and --qos-file
 // as aliases. sim_node reads them through its registry (io/options.cpp, where the same aliases
 // are registered); flight_node and viewer_node use take_dds_option() below.
@@ -19,7 +19,7 @@ struct DdsOptionSpelling {
   const char* name;
   const char* alias;  // "" when there is none
 };
-// domain_id, partition, dds_profile, qos_file, in this order.
+// domain_id, partition, dds_profile, qos_file, security, in this order.
 const std::vector<DdsOptionSpelling>& dds_option_spellings();
 
 // If args[i] is a DDS option in either spelling ("--domain_id 3", "--domain 3"), stores its

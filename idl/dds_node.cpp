@@ -13,6 +13,8 @@
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 
+#include "dds_security.hpp"
+
 namespace ves::dds {
 
 namespace fdds = eprosima::fastdds::dds;
@@ -57,6 +59,11 @@ Participant::Participant(const DdsConfig& config) : config_(config) {
     throw std::invalid_argument("ves::dds::Participant: unknown participant profile '" +
                                 config.profile + "' (profiles: ves_local, ves_shm, ves_udp)");
   qos.name(config.node_name);
+  // Secure mode: explain a bad setup in words first (Fast DDS 2.9.1 mostly fails silently).
+  if (!config.security_dir.empty()) {
+    check_security(config.security_dir, config.partition, config.domain_id);
+    add_security_properties(config.security_dir, qos);
+  }
   const auto domain = static_cast<fdds::DomainId_t>(config.domain_id);
   // A participant id of its own rather than the lowest free one: a node restarted after a
   // SIGKILL would otherwise take the dead process's id and with it its shared-memory ports,
@@ -74,7 +81,11 @@ Participant::Participant(const DdsConfig& config) : config_(config) {
   if (participant_ == nullptr)
     throw std::runtime_error("ves::dds::Participant: cannot create a participant on domain " +
                              std::to_string(config.domain_id) + " with profile '" + config.profile +
-                             "'");
+                             "'" +
+                             (config.security_dir.empty()
+                                  ? std::string()
+                                  : " and --security " + config.security_dir +
+                                        " (the preflight check passed: see Fast DDS's log)"));
   // Every endpoint of a run lives in one partition, so parallel runs never cross.
   fdds::PublisherQos pub_qos = participant_->get_default_publisher_qos();
   pub_qos.partition().push_back(config.partition.c_str());
@@ -104,6 +115,16 @@ fdds::Topic* Participant::topic(const std::string& name, fdds::TypeSupport type)
     throw std::runtime_error("ves::dds::Participant: cannot create topic '" + name + "'");
   topics_[name] = t;
   return t;
+}
+
+std::string to_hex(const WriterGuid& guid) {
+  static const char digits[] = "0123456789abcdef";
+  std::string out;
+  for (const std::uint8_t byte : guid) {
+    out += digits[byte >> 4];
+    out += digits[byte & 15];
+  }
+  return out;
 }
 
 std::uint64_t make_run_id() {

@@ -3,6 +3,7 @@
 // The two bridges (sim_bridge.hpp, flight_bridge.hpp) are built on these.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -43,10 +44,17 @@ struct DdsConfig {
   std::string qos_file;  // XML file (--qos_file); empty: the embedded idl/vesvision_qos.xml
   std::string partition = "vesvision";  // all endpoints of a run share one partition
   std::string node_name = "ves_node";   // participant name (shown by DDS tools)
+  // Secure mode (--security): a role's folder made by scripts/ves-pki; empty: no DDS Security.
+  std::string security_dir;
 };
 
 // The embedded copy of idl/vesvision_qos.xml (generated from the file at configure time).
 const char* embedded_qos_xml();
+
+// The GUID of a DDS writer (12 bytes participant prefix, 4 bytes entity id).
+using WriterGuid = std::array<std::uint8_t, 16>;
+// As 32 hex digits, prefix first (how DDS tools print it, without the separators).
+std::string to_hex(const WriterGuid& guid);
 
 using Clock = std::chrono::steady_clock;
 using Millis = std::chrono::milliseconds;
@@ -143,14 +151,18 @@ class Reader {
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
 
-  // Takes the next valid sample; false if none is waiting.
-  bool take(T& out) {
+  // Takes the next valid sample; false if none is waiting. `writer` (if given) receives the
+  // GUID of the writer that published it.
+  bool take(T& out, WriterGuid* writer = nullptr) {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader_->take_next_sample(&out, &info) ==
            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (info.valid_data) {
         last_data_ = Clock::now();
         have_data_ = true;
+        if (writer != nullptr)
+          for (std::size_t i = 0; i < writer->size(); ++i)
+            (*writer)[i] = info.publication_handle.value[i];
         return true;
       }
     }

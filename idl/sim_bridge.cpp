@@ -75,8 +75,21 @@ void SimBridge::publish_sensors(const SensorsData& sensors) {
   ep_->sensors.write(sample);
 }
 
+bool SimBridge::take_actuators() {
+  WriterGuid writer{};
+  if (!ep_->actuators.take(ep_->actuators_sample, &writer)) return false;
+  ++actuators_by_writer_[writer];
+  return true;
+}
+
+std::map<std::string, std::uint64_t> SimBridge::actuators_by_writer() const {
+  std::map<std::string, std::uint64_t> out;
+  for (const auto& [writer, count] : actuators_by_writer_) out[to_hex(writer)] = count;
+  return out;
+}
+
 bool SimBridge::take_answer(std::uint64_t tick, ActuatorsData& out) {
-  while (ep_->actuators.take(ep_->actuators_sample)) {
+  while (take_actuators()) {
     const auto& s = ep_->actuators_sample;
     if (s.run_id() == run_id_ && s.tick() == tick) {
       out = from_idl(s);
@@ -119,7 +132,7 @@ SimBridge::WaitResult SimBridge::wait_actuators(std::uint64_t tick, Millis timeo
 bool SimBridge::poll_actuators(ActuatorsData& out) {
   bool got = false;
   std::uint64_t best_tick = 0;
-  while (ep_->actuators.take(ep_->actuators_sample)) {
+  while (take_actuators()) {
     const auto& s = ep_->actuators_sample;
     if (s.run_id() != run_id_ || (got && s.tick() < best_tick)) {
       ++discarded_;

@@ -11,6 +11,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -85,6 +86,9 @@ class SimBridge {
   std::atomic<bool>& request_stop_flag() { return stop_; }
   // Actuators samples ignored because they belonged to another run or tick.
   std::uint64_t discarded_actuators() const { return discarded_; }
+  // Every Actuators sample DDS delivered (before the run/tick filter), per writer GUID
+  // (to_hex): in secure mode only the authorised flight node's writer may appear here.
+  std::map<std::string, std::uint64_t> actuators_by_writer() const;
 
  private:
   void republish_limits_on_new_reader();
@@ -96,6 +100,9 @@ class SimBridge {
   int limits_readers_seen_ = 0;  // HardwareLimits readers matched at the last check
   std::atomic<bool> stop_{false};
   std::uint64_t discarded_ = 0;
+  std::map<WriterGuid, std::uint64_t> actuators_by_writer_;
+  // Takes the next Actuators sample into ep_->actuators_sample, counting it per writer.
+  bool take_actuators();
   std::chrono::microseconds poll_before_block_{0};
   // Takes every waiting Actuators sample: true (-> out) once the answer to `tick` is found.
   bool take_answer(std::uint64_t tick, ActuatorsData& out);

@@ -102,6 +102,7 @@ bool option_may_change_on_restore(const std::string& name) {
                                                    "partition",
                                                    "dds_profile",
                                                    "qos_file",
+                                                   "security",
                                                    "flight_timeout",
                                                    "flight_wait_first",
                                                    "lockstep_poll",

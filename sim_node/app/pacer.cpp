@@ -170,6 +170,7 @@ void Pacer::set_up_flight_and_dds() {
     cfg.partition = o_.partition;
     cfg.profile = o_.dds_profile;
     cfg.qos_file = o_.qos_file;
+    cfg.security_dir = o_.security;
     cfg.node_name = "sim_node";
     bridge_ = std::make_unique<dds::SimBridge>(cfg);
     g_bridge_stop = &bridge_->request_stop_flag();

@@ -407,6 +407,11 @@ std::vector<OptionSpec> build_registry() {
                    "initialPeersList); empty: the built-in profiles",
                    run));
   r.back().aliases = {"qos-file"};
+  r.push_back(make("security", &S::security, "", "",
+                   "Secure mode (DDS Security: authentication, access control, encryption): the "
+                   "sim's folder made by scripts/ves-pki, e.g. pki/sim (docs/security.md); "
+                   "empty: off",
+                   run));
   r.push_back(make("speed", &S::speed, "1.0", "1",
                    "Simulated seconds per wall second with pacing=realtime", run, "> 0",
                    positive()));
@@ -491,6 +496,7 @@ std::vector<OptionSpec> build_registry() {
                            "partition",
                            "dds_profile",
                            "qos_file",
+                           "security",
                            "speed",
                            "domain_id",
                            "seed",

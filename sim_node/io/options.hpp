@@ -79,6 +79,7 @@ struct SimOptions : StringRigParams {
   std::string partition;           // DDS partition of the run
   std::string dds_profile;         // DDS participant profile
   std::string qos_file;            // DDS QoS XML file ("" -> the built-in idl/vesvision_qos.xml)
+  std::string security;            // secure mode: this role's scripts/ves-pki folder ("": off)
   double speed{};                  // [1] simulated seconds per wall second with realtime pacing
   int domain_id{};                 // DDS domain id
   std::int64_t seed{};             // random generator seed (sensor noise, gap filling)

@@ -16,7 +16,7 @@ namespace {
 
 TEST(DdsOptionNames, SameSpellingsInSimNodeAndTheOtherPrograms) {
   const auto& spellings = dds::dds_option_spellings();
-  ASSERT_EQ(spellings.size(), 4u);
+  ASSERT_EQ(spellings.size(), 5u);
   for (const dds::DdsOptionSpelling& s : spellings) {
     const io::OptionSpec* spec = io::find_option(s.name);
     ASSERT_NE(spec, nullptr) << s.name;
@@ -36,6 +36,7 @@ TEST(DdsOptionNames, DdsConfigDefaultsAreTheRegistryDefaults) {
   EXPECT_EQ(other_programs.partition, sim.partition);
   EXPECT_EQ(other_programs.profile, sim.dds_profile);
   EXPECT_EQ(other_programs.qos_file, sim.qos_file);
+  EXPECT_EQ(other_programs.security_dir, sim.security);
 }
 
 TEST(DdsOptionNames, BothSpellingsParseAlike) {
