@@ -287,13 +287,13 @@ void add_security_properties(const std::string& dir,
   const std::string auth = "dds.sec.auth.builtin.PKI-DH.";
   const std::string access = "dds.sec.access.builtin.Access-Permissions.";
   add("dds.sec.auth.plugin", "builtin.PKI-DH");
-  add(auth + "identity_ca", "file:" + f.identity_ca);
-  add(auth + "identity_certificate", "file:" + f.certificate);
-  add(auth + "private_key", "file:" + f.private_key);
+  add(auth + "identity_ca", "file://" + f.identity_ca);
+  add(auth + "identity_certificate", "file://" + f.certificate);
+  add(auth + "private_key", "file://" + f.private_key);
   add("dds.sec.access.plugin", "builtin.Access-Permissions");
-  add(access + "permissions_ca", "file:" + f.permissions_ca);
-  add(access + "governance", "file:" + f.governance);
-  add(access + "permissions", "file:" + f.permissions);
+  add(access + "permissions_ca", "file://" + f.permissions_ca);
+  add(access + "governance", "file://" + f.governance);
+  add(access + "permissions", "file://" + f.permissions);
   add("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
 }
 

@@ -13,6 +13,10 @@
 // --check inprocess:<algorithm> the commands must stay those of the uninterrupted run.
 // --restore-state-of ALG restores a state of the built-in ALG instead (one step of it here; not
 // the --check algorithm), e.g. into a flight algorithm without a state hook.
+// --rogues-at K --rogue-info FILE: after tick K, writes "RUN_ID NEXT_TICK WRITER_GUID NEXT_SEQ"
+// (the flight node's Actuators writer and its next sequence number, as an eavesdropper on the
+// network would know them) to FILE and pauses (--rogue-pause-ms) while rogues try to command
+// the sim; --expect-actuator-writers N: Actuators samples must have come from N writers.
 // --bench prints the lock-step round-trip latency per tick (--work-us N: N us of busy work
 // between ticks, as the physics would do; --poll-us N: poll N us before blocking). Exit code 0:
 // every check passed.
@@ -63,6 +67,12 @@ struct Options {
   int restart_after = -1;     // restore the sim as a new run after this tick (needs state_at)
   int restart_gap_ms = 2500;  // the restored sim starts this long after the old one stopped
   std::string restore_state_of;  // restore a state of this built-in algorithm instead
+  // Rogues (secure mode, tests/system/secure_system.sh): after tick rogues_at, write what an
+  // eavesdropper would learn to rogue_info and pause rogue_pause_ms for the rogues to act.
+  int rogues_at = -1;
+  std::string rogue_info;
+  int rogue_pause_ms = 4000;
+  int expect_actuator_writers = -1;  // distinct writers whose Actuators samples arrived
 };
 
 int failures = 0;
@@ -216,6 +226,28 @@ std::vector<std::uint8_t> state_of(const std::string& algorithm,
   return runner.save_state();
 }
 
+// --rogues-at: tells the rogues what they need (run_id, writer GUID, next sequence number) and
+// waits while they act.
+void pause_for_rogues(const Options& o, const SimBridge& bridge, std::uint64_t tick) {
+  const auto writers = bridge.actuators_by_writer();
+  CHECK(writers.size() == 1, "%zu Actuators writers before the rogues, expected 1",
+        writers.size());
+  if (writers.empty()) return;
+  const std::string tmp = o.rogue_info + ".tmp";
+  FILE* f = std::fopen(tmp.c_str(), "w");
+  CHECK(f != nullptr, "cannot write %s", tmp.c_str());
+  if (f == nullptr) return;
+  // Sequence numbers of a writer start at 1: one sample per answered tick so far.
+  std::fprintf(f, "%llu %llu %s %llu\n", static_cast<unsigned long long>(bridge.run_id()),
+               static_cast<unsigned long long>(tick + 1), writers.begin()->first.c_str(),
+               static_cast<unsigned long long>(writers.begin()->second + 1));
+  std::fclose(f);
+  std::rename(tmp.c_str(), o.rogue_info.c_str());
+  std::printf("fake_sim: rogues may act now (%d ms)\n", o.rogue_pause_ms);
+  std::fflush(stdout);
+  std::this_thread::sleep_for(Millis(o.rogue_pause_ms));
+}
+
 int run_sim(const Options& o, pid_t& flight_pid, int progress_fd) {
   auto bridge = std::make_unique<SimBridge>(o.dds);
   bridge->set_poll_before_block(std::chrono::microseconds(o.poll_us));
@@ -311,6 +343,7 @@ int run_sim(const Options& o, pid_t& flight_pid, int progress_fd) {
       bridge->publish_limits(restored_limits);
       restarted_tick = k + 1;
     }
+    if (k == o.rogues_at) pause_for_rogues(o, *bridge, static_cast<std::uint64_t>(k));
     if (k == o.kill_flight_at && flight_pid > 0) {
       ::kill(flight_pid, SIGKILL);
       ::waitpid(flight_pid, nullptr, 0);
@@ -335,6 +368,13 @@ int run_sim(const Options& o, pid_t& flight_pid, int progress_fd) {
   std::this_thread::sleep_for(Millis(200));  // let the final status reach the flight node
   std::printf("fake_sim: %d ticks in %.3f s, %llu stale answers discarded\n", o.ticks, total_s,
               static_cast<unsigned long long>(bridge->discarded_actuators()));
+  const auto writers = bridge->actuators_by_writer();
+  for (const auto& [guid, count] : writers)
+    std::printf("fake_sim: Actuators writer %s: %llu samples\n", guid.c_str(),
+                static_cast<unsigned long long>(count));
+  if (o.expect_actuator_writers >= 0)
+    CHECK(static_cast<int>(writers.size()) == o.expect_actuator_writers,
+          "Actuators from %zu writers, expected %d", writers.size(), o.expect_actuator_writers);
   if (o.bench || o.ticks >= 100)
     std::printf(
         "fake_sim: lock-step round trip per tick: median %.3f ms, p99 %.3f ms, max %.3f "
@@ -396,6 +436,8 @@ int main(int argc, char** argv) {
       o.dds.partition = next();
     else if (a == "--profile")
       o.dds.profile = next();
+    else if (a == "--security")
+      o.dds.security_dir = next();
     else if (a == "--ticks")
       o.ticks = std::atoi(next().c_str());
     else if (a == "--nw")
@@ -428,6 +470,14 @@ int main(int argc, char** argv) {
       o.restart_gap_ms = std::atoi(next().c_str());
     else if (a == "--restore-state-of")
       o.restore_state_of = next();
+    else if (a == "--rogues-at")
+      o.rogues_at = std::atoi(next().c_str());
+    else if (a == "--rogue-info")
+      o.rogue_info = next();
+    else if (a == "--rogue-pause-ms")
+      o.rogue_pause_ms = std::atoi(next().c_str());
+    else if (a == "--expect-actuator-writers")
+      o.expect_actuator_writers = std::atoi(next().c_str());
     else if (a == "--") {
       for (++i; i < argc; ++i) o.flight.emplace_back(argv[i]);
     } else {
@@ -437,6 +487,10 @@ int main(int argc, char** argv) {
   }
   if (o.expect_hook != "" && o.expect_hook != "yes" && o.expect_hook != "no") {
     std::fprintf(stderr, "fake_sim: --expect-hook %s is not yes or no\n", o.expect_hook.c_str());
+    return 2;
+  }
+  if (o.rogues_at >= 0 && o.rogue_info.empty()) {
+    std::fprintf(stderr, "fake_sim: --rogues-at needs --rogue-info FILE\n");
     return 2;
   }
   if (o.restart_after >= 0 && o.state_at != o.restart_after) {

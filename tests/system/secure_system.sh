@@ -1,0 +1,148 @@
+#!/usr/bin/env bash
+# System tests of secure mode (docs/security.md, issue 17): fake_sim (the sim side, counting
+# every Actuators sample per writer GUID) and the real flight_node fly a lock-step run while
+# rogues try to command the sim.
+#   secure_system.sh SCENARIO FAKE_SIM FLIGHT_NODE ROGUE_ACTUATORS DOMAIN
+# Scenarios:
+#   rogues          secured run (scripts/ves-pki) against five rogues acting while the sim
+#                   pauses after tick 150: a participant without security; an insider (the
+#                   viewer's valid identity, whose permissions do not allow Actuators); the
+#                   same insider with permissions it signed with a permissions CA of its own;
+#                   an impostor with a complete PKI of another CA; and rtps_inject.py, raw UDP
+#                   DATA with CDR Actuators forged under the flight node's writer GUID and next
+#                   sequence numbers. None of their samples may reach the sim (exactly one
+#                   writer, the flight node, one sample per tick, nothing discarded) and the
+#                   commands stay bitwise those of the in-process run, as an unsecured run's do.
+#   control_rogue   the same without security, the participant rogue only: its samples reach
+#                   the sim (two writers) -- the counting and the rogue work
+#   control_inject  the same without security, rtps_inject.py only: its forged answers are
+#                   taken and the commands differ from the in-process run
+#   gap_timeout     secured run; rtps_inject.py --gap sends forged RTPS GAP messages (accepted
+#                   by Fast DDS 2.9.1 under every governance) for the flight node's next
+#                   answers: the lost answer is a fault after the lock-step timeout, not a hang
+set -u
+scenario=$1
+fake_sim=$2
+flight_node=$3
+rogue=$4
+domain=$5
+here=$(cd "$(dirname "$0")" && pwd)
+pki_script="$here/../../scripts/ves-pki"
+work=$(mktemp -d "${TMPDIR:-/tmp}/ves_secure_${scenario}_XXXXXX")
+partition="ves_test_secure_${scenario}_$$"
+. "$here/system_test_lib.sh"
+
+dds=(--domain "$domain" --partition "$partition")
+info="$work/rogue_info"
+ticks=400
+run=(--ticks "$ticks" --nw 8 --check inprocess:spin_control --rogues-at 150 --rogue-info "$info"
+     --rogue-pause-ms 4000)
+flight=(-- "$flight_node" --quiet --algorithm spin_control)
+
+# The project's PKI and an impostor's (another identity CA, another permissions CA).
+make_pkis() {
+  "$pki_script" --partitions 'ves_test_*' "$work/pki" >"$work/pki.log" 2>&1 || fail "ves-pki"
+  "$pki_script" --partitions 'ves_test_*' "$work/other" >>"$work/pki.log" 2>&1 || fail "ves-pki other"
+  # The insider with self-made permissions: the viewer's identity, the flight node's grant with
+  # the viewer's subject, governance and permissions signed by a permissions CA of its own.
+  local d="$work/insider"
+  mkdir -p "$d"
+  cp "$work/pki/viewer/"{cert.pem,key.pem,identity_ca.pem} "$d/"
+  openssl req -x509 -newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes -days 30 \
+    -subj "/C=FI/O=vesvision/CN=insider permissions CA" -keyout "$d/ca.key" \
+    -out "$d/permissions_ca.pem" >>"$work/pki.log" 2>&1 || fail "insider CA"
+  sed 's/CN=vesvision flight/CN=vesvision viewer/' "$work/pki/flight/permissions.p7s.xml" \
+    >"$d/permissions.xml"
+  openssl smime -sign -text -in "$d/permissions.xml" -signer "$d/permissions_ca.pem" \
+    -inkey "$d/ca.key" -out "$d/permissions.p7s" || fail "insider permissions"
+  openssl smime -sign -text -in "$work/pki/governance.p7s.xml" -signer "$d/permissions_ca.pem" \
+    -inkey "$d/ca.key" -out "$d/governance.p7s" || fail "insider governance"
+}
+
+# start_rogue NAME [DDS options]: a participant rogue in the background (log NAME.log).
+start_rogue() {
+  local name=$1
+  shift
+  "$rogue" --name "$name" --info "$info" --for-ms 3500 "${dds[@]}" "$@" >"$work/$name.log" 2>&1 &
+  pids+=($!)
+}
+start_injector() {
+  python3 "$here/rtps_inject.py" --info "$info" --domain "$domain" --for-ms 3000 "$@" \
+    >"$work/inject.log" 2>&1 &
+  pids+=($!)
+}
+# Waits for the background rogues and shows what each could do.
+finish_rogues() {
+  wait "${pids[@]}" 2>/dev/null
+  pids=()
+  for f in "$work"/rogue_*.log "$work"/inject.log; do
+    [ -f "$f" ] && sed 's/^/  /' "$f" | grep -v '^\s*$' | grep -v 'Error\]\|->' | tail -3
+  done
+}
+
+case "$scenario" in
+  rogues)
+    make_pkis
+    start_rogue rogue_plain
+    start_rogue rogue_insider --security "$work/pki/viewer"
+    start_rogue rogue_insider_own_ca --security "$work/insider"
+    start_rogue rogue_impostor --security "$work/other/flight"
+    start_injector
+    out=$("$fake_sim" "${dds[@]}" --security "$work/pki/sim" "${run[@]}" \
+      --expect-actuator-writers 1 "${flight[@]}" --security "$work/pki/flight" 2>&1)
+    rc=$?
+    printf '%s\n' "$out" | grep '^fake_sim'
+    finish_rogues
+    [ "$rc" -eq 0 ] || fail "fake_sim exit code $rc (see above)"
+    printf '%s\n' "$out" | grep -q "^fake_sim: $ticks ticks in .* 0 stale answers discarded" ||
+      fail "answers were discarded: something else reached the sim"
+    printf '%s\n' "$out" | grep -q "^fake_sim: Actuators writer [0-9a-f]*: $ticks samples" ||
+      fail "the flight node's writer did not deliver exactly one sample per tick"
+    grep -q "forged Actuators written" "$work/rogue_plain.log" || fail "rogue_plain did not run"
+    grep -q "rtps_inject: [1-9][0-9]* forged DATA" "$work/inject.log" || fail "rtps_inject did not run"
+    ;;
+  control_rogue)
+    start_rogue rogue_plain
+    out=$("$fake_sim" "${dds[@]}" "${run[@]}" --check none --expect-actuator-writers 2 \
+      "${flight[@]}" 2>&1)
+    rc=$?
+    printf '%s\n' "$out" | grep '^fake_sim'
+    finish_rogues
+    [ "$rc" -eq 0 ] || fail "without security the rogue's samples should reach the sim (2 writers)"
+    ;;
+  control_inject)
+    start_injector
+    out=$("$fake_sim" "${dds[@]}" "${run[@]}" --timeout-ms 3000 "${flight[@]}" 2>&1)
+    rc=$?
+    printf '%s\n' "$out" | grep '^fake_sim' | head -8
+    finish_rogues
+    [ "$rc" -ne 0 ] || fail "without security the forged answers should have been taken"
+    printf '%s\n' "$out" | grep -q "DDS commands differ from the in-process run" ||
+      fail "no forged answer was taken (expected: commands differ)"
+    ;;
+  gap_timeout)
+    make_pkis
+    start_injector --gap
+    start=$(date +%s)
+    out=$("$fake_sim" "${dds[@]}" --security "$work/pki/sim" "${run[@]}" --timeout-ms 3000 \
+      "${flight[@]}" --security "$work/pki/flight" 2>&1)
+    rc=$?
+    elapsed=$(($(date +%s) - start))
+    printf '%s\n' "$out" | grep '^fake_sim' | head -8
+    finish_rogues
+    grep -q "rtps_inject: [1-9][0-9]* forged GAP" "$work/inject.log" || fail "rtps_inject did not run"
+    if [ "$rc" -eq 0 ]; then
+      # The GAPs were not taken (a later Fast DDS): the run must then be intact.
+      echo "gap_timeout: the forged GAPs had no effect; the run completed intact"
+    else
+      printf '%s\n' "$out" | grep -q "no Actuators (timeout)" ||
+        fail "a lost answer must end as a lock-step timeout (exit code $rc)"
+      echo "gap_timeout: forged GAPs dropped an answer; lock-step timed out after ${elapsed} s"
+    fi
+    [ "$elapsed" -lt 60 ] || fail "took ${elapsed} s: the lost answer was not a timeout"
+    ;;
+  *)
+    fail "unknown scenario '$scenario'"
+    ;;
+esac
+echo "PASS ($scenario)"
