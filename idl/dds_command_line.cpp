@@ -35,11 +35,8 @@ bool which_option(const std::string& arg, DdsOption& out) {
 const std::vector<DdsOptionSpelling>& dds_option_spellings() {
   // Same order as DdsOption.
   static const std::vector<DdsOptionSpelling> spellings = {
-      {"domain_id", "domain"},
-      {"partition", ""},
-      {"dds_profile", "profile"},
-      {"qos_file", "qos-file"},
-      {"security", ""},
+      {"domain_id", "domain"},  {"partition", ""}, {"dds_profile", "profile"},
+      {"qos_file", "qos-file"}, {"security", ""},
   };
   return spellings;
 }

@@ -79,13 +79,12 @@ Participant::Participant(const DdsConfig& config) : config_(config) {
   }
   if (participant_ == nullptr) participant_ = factory->create_participant(domain, qos);
   if (participant_ == nullptr)
-    throw std::runtime_error("ves::dds::Participant: cannot create a participant on domain " +
-                             std::to_string(config.domain_id) + " with profile '" + config.profile +
-                             "'" +
-                             (config.security_dir.empty()
-                                  ? std::string()
-                                  : " and --security " + config.security_dir +
-                                        " (the preflight check passed: see Fast DDS's log)"));
+    throw std::runtime_error(
+        "ves::dds::Participant: cannot create a participant on domain " +
+        std::to_string(config.domain_id) + " with profile '" + config.profile + "'" +
+        (config.security_dir.empty() ? std::string()
+                                     : " and --security " + config.security_dir +
+                                           " (the preflight check passed: see Fast DDS's log)"));
   // Every endpoint of a run lives in one partition, so parallel runs never cross.
   fdds::PublisherQos pub_qos = participant_->get_default_publisher_qos();
   pub_qos.partition().push_back(config.partition.c_str());

@@ -99,8 +99,8 @@ Owned<X509_STORE> store_of(X509* ca, std::time_t now) {
 }
 
 // Verifies `cert` against the CA at time `now`; throws a sentence for a failure.
-void verify_certificate(const std::string& dir, X509* cert, const std::string& cert_name,
-                        X509* ca, const std::string& ca_name, std::time_t now) {
+void verify_certificate(const std::string& dir, X509* cert, const std::string& cert_name, X509* ca,
+                        const std::string& ca_name, std::time_t now) {
   auto store = store_of(ca, now);
   Owned<X509_STORE_CTX> ctx(X509_STORE_CTX_new());
   X509_STORE_CTX_init(ctx.get(), store.get(), cert, nullptr);
@@ -133,8 +133,7 @@ std::string verified_document(const std::string& dir, const std::string& path, X
   BIO* content = nullptr;
   Owned<PKCS7> p7(SMIME_read_PKCS7(in.get(), &content));
   Owned<BIO> content_owner(content);
-  if (!p7)
-    fail(dir, base_name(path) + " is not an S/MIME signed document: " + openssl_error());
+  if (!p7) fail(dir, base_name(path) + " is not an S/MIME signed document: " + openssl_error());
   auto store = store_of(ca, now);
   Owned<BIO> out(BIO_new(BIO_s_mem()));
   if (PKCS7_verify(p7.get(), nullptr, store.get(), content, out.get(), PKCS7_TEXT) != 1) {
@@ -181,9 +180,8 @@ bool parse_utc(const std::string& text, std::time_t& out) {
 }
 
 // Checks the grant of `subject` in the permissions text: validity, domain and partition.
-void check_grant(const std::string& dir, const std::string& permissions,
-                 const std::string& subject, const std::string& partition, int domain_id,
-                 std::time_t now) {
+void check_grant(const std::string& dir, const std::string& permissions, const std::string& subject,
+                 const std::string& partition, int domain_id, std::time_t now) {
   std::vector<std::string> subjects;
   // Grants carry a name attribute, so split on "<grant" (elements() takes bare tags).
   std::size_t at = permissions.find("<grant");
@@ -219,11 +217,12 @@ void check_grant(const std::string& dir, const std::string& permissions,
     std::string listed;
     for (const std::string& pattern : elements(grant, "partition")) {
       if (fnmatch(trim(pattern).c_str(), partition.c_str(), 0) == 0) return;
-      listed += (listed.empty() ? "" : " ") + trim(pattern);
+      // Publish and subscribe usually list the same partitions: name each once.
+      if ((" " + listed + " ").find(" " + trim(pattern) + " ") == std::string::npos)
+        listed += (listed.empty() ? "" : " ") + trim(pattern);
     }
-    fail(dir, "permissions.p7s: partition '" + partition + "' is not in the grant of '" +
-                  subject + "' (it lists: " + (listed.empty() ? "none" : listed) +
-                  "; ves-pki --partitions)");
+    fail(dir, "permissions.p7s: partition '" + partition + "' is not in the grant of '" + subject +
+                  "' (it lists: " + (listed.empty() ? "none" : listed) + "; ves-pki --partitions)");
   }
   std::string known;
   for (const auto& s : subjects) known += (known.empty() ? "'" : ", '") + s + "'";
@@ -235,17 +234,18 @@ void check_grant(const std::string& dir, const std::string& permissions,
 
 SecurityFiles security_files(const std::string& dir) {
   const std::string d = dir.empty() || dir.back() == '/' ? dir : dir + "/";
-  return {d + "identity_ca.pem", d + "cert.pem",       d + "key.pem",
+  return {d + "identity_ca.pem",    d + "cert.pem",       d + "key.pem",
           d + "permissions_ca.pem", d + "governance.p7s", d + "permissions.p7s"};
 }
 
 void check_security(const std::string& dir, const std::string& partition, int domain_id,
                     std::time_t now) {
   const SecurityFiles f = security_files(dir);
-  for (const std::string* path : {&f.identity_ca, &f.certificate, &f.private_key,
-                                  &f.permissions_ca, &f.governance, &f.permissions}) {
+  for (const std::string* path : {&f.identity_ca, &f.certificate, &f.private_key, &f.permissions_ca,
+                                  &f.governance, &f.permissions}) {
     std::ifstream probe(*path);
-    if (!probe) fail(dir, "missing file " + base_name(*path) + " (" + *path + "; made by scripts/ves-pki)");
+    if (!probe)
+      fail(dir, "missing file " + base_name(*path) + " (" + *path + "; made by scripts/ves-pki)");
   }
   auto identity_ca = load_certificate(dir, f.identity_ca);
   auto certificate = load_certificate(dir, f.certificate);

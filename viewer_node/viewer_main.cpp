@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "dds_security.hpp"
 #include "demo_scene.hpp"
 #include "image_file.hpp"
 #include "renderer.hpp"
@@ -344,6 +345,16 @@ int main(int argc, char** argv) {
   }
   // --record-frames DIR: a directory that cannot be made is a command-line error.
   if (app.options.record_frames.value_or(false) && !ensure_record_dir(app)) return 2;
+  // Secure mode: a bad security folder is explained before anything else (no display needed).
+  if (!app.options.dds.security_dir.empty()) {
+    try {
+      ves::dds::check_security(app.options.dds.security_dir, app.options.dds.partition,
+                               app.options.dds.domain_id);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "viewer_node: %s\n", e.what());
+      return 4;
+    }
+  }
   const char* display_env = std::getenv("DISPLAY");
   if (display_env == nullptr || *display_env == '\0') {
     std::fprintf(stderr,

@@ -18,7 +18,7 @@ inline constexpr const char* kDefaultRecordDir = "frames";
 
 struct ViewerOptions {
   bool help = false;
-  dds::DdsConfig dds;  // --domain_id, --partition, --dds_profile, --qos_file
+  dds::DdsConfig dds;  // --domain_id, --partition, --dds_profile, --qos_file, --security
   std::string demo;    // "", "rig" or "lua": draw a built-in scene without DDS
   // Seed Table 1 options that the Scene also carries; std::nullopt: not given, so the Scene's
   // value decides (option_override.hpp).

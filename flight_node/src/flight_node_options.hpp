@@ -12,7 +12,7 @@ namespace ves::flight {
 struct FlightNodeOptions {
   bool help = false;             // --help: print flight_node_usage() and exit
   bool list_algorithms = false;  // --list-algorithms: print the built-in names and exit
-  dds::DdsConfig dds;            // --domain_id, --partition, --dds_profile, --qos_file
+  dds::DdsConfig dds;            // --domain_id, --partition, --dds_profile, --qos_file, --security
   std::string algorithm = "spin_control";
   bool realtime = false;
   double speed = 1.0;            // realtime: sim seconds per wall second

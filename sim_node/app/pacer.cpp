@@ -505,6 +505,13 @@ void Pacer::print_run_summary(double wall) const {
         first_answer_s_, 1e3 * rt.median, 1e3 * rt.p99, rt.total, round_trip_s_.size(),
         1e3 * blocked.median, 1e3 * blocked.p99, blocked.total);
   }
+  // Who commanded the rig: every writer whose Actuators samples DDS delivered (in secure mode
+  // only the authorised flight node may appear; docs/security.md).
+  if (bridge_)
+    for (const auto& [writer, samples] : bridge_->actuators_by_writer())
+      std::printf("  actuators from writer %s: %llu samples%s\n", writer.c_str(),
+                  static_cast<unsigned long long>(samples),
+                  o_.security.empty() ? "" : " (secure mode)");
   if (!lateness_s_.empty()) {
     const Spread late = spread_of(lateness_s_);
     // Drift: lateness of the last tick against the absolute schedule (no accumulation).

@@ -30,7 +30,9 @@ void run(const std::string& command) {
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
 }
 
-std::string ves_pki() { return std::string(VES_SOURCE_DIR) + "/scripts/ves-pki"; }
+std::string ves_pki() {
+  return std::string(VES_SOURCE_DIR) + "/scripts/ves-pki";
+}
 
 class DdsSecurity : public ::testing::Test {
  protected:

@@ -230,8 +230,7 @@ std::vector<std::uint8_t> state_of(const std::string& algorithm,
 // waits while they act.
 void pause_for_rogues(const Options& o, const SimBridge& bridge, std::uint64_t tick) {
   const auto writers = bridge.actuators_by_writer();
-  CHECK(writers.size() == 1, "%zu Actuators writers before the rogues, expected 1",
-        writers.size());
+  CHECK(writers.size() == 1, "%zu Actuators writers before the rogues, expected 1", writers.size());
   if (writers.empty()) return;
   const std::string tmp = o.rogue_info + ".tmp";
   FILE* f = std::fopen(tmp.c_str(), "w");

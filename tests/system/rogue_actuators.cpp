@@ -97,7 +97,8 @@ int main(int argc, char** argv) {
       forged.gun_set = true;
       forged.gun_current_A = 1e3;
       forged.gun_voltage_V = 1e6;
-      forged.commands.push_back({ves::CommandKind::kWriteMessage, -1, 0, 0, 0, "forged by " + name});
+      forged.commands.push_back(
+          {ves::CommandKind::kWriteMessage, -1, 0, 0, 0, "forged by " + name});
       auto sample = ves::dds::to_idl(forged);
       if (writer->write(sample)) ++written;
     }

@@ -2,7 +2,7 @@
 # System tests of secure mode (docs/security.md, issue 17): fake_sim (the sim side, counting
 # every Actuators sample per writer GUID) and the real flight_node fly a lock-step run while
 # rogues try to command the sim.
-#   secure_system.sh SCENARIO FAKE_SIM FLIGHT_NODE ROGUE_ACTUATORS DOMAIN
+#   secure_system.sh SCENARIO FAKE_SIM FLIGHT_NODE ROGUE_ACTUATORS DOMAIN [SIM_NODE VIEWER_NODE]
 # Scenarios:
 #   rogues          secured run (scripts/ves-pki) against five rogues acting while the sim
 #                   pauses after tick 150: a participant without security; an insider (the
@@ -20,12 +20,17 @@
 #   gap_timeout     secured run; rtps_inject.py --gap sends forged RTPS GAP messages (accepted
 #                   by Fast DDS 2.9.1 under every governance) for the flight node's next
 #                   answers: the lost answer is a fault after the lock-step timeout, not a hang
+#   preflight       sim_node, flight_node and viewer_node each refuse a broken security folder
+#                   with the preflight check's sentence (before any participant exists), and
+#                   get past the check with a good one
 set -u
 scenario=$1
 fake_sim=$2
 flight_node=$3
 rogue=$4
 domain=$5
+sim_node=${6:-}
+viewer_node=${7:-}
 here=$(cd "$(dirname "$0")" && pwd)
 pki_script="$here/../../scripts/ves-pki"
 work=$(mktemp -d "${TMPDIR:-/tmp}/ves_secure_${scenario}_XXXXXX")
@@ -140,6 +145,41 @@ case "$scenario" in
       echo "gap_timeout: forged GAPs dropped an answer; lock-step timed out after ${elapsed} s"
     fi
     [ "$elapsed" -lt 60 ] || fail "took ${elapsed} s: the lost answer was not a timeout"
+    ;;
+  preflight)
+    make_pkis
+    # expect_refusal TEXT COMMAND...: exit code 1..127 and TEXT in the output.
+    expect_refusal() {
+      local text=$1
+      shift
+      local out rc
+      out=$("$@" 2>&1)
+      rc=$?
+      printf '%s\n' "$out" | grep -F -- "$text" | head -1
+      [ "$rc" -ge 1 ] && [ "$rc" -lt 128 ] || fail "$1: exit code $rc for a broken folder"
+      printf '%s\n' "$out" | grep -qF -- "$text" || fail "$1: no message '$text'"
+    }
+    cp -r "$work/pki/flight" "$work/bad_key"
+    cp "$work/pki/sim/key.pem" "$work/bad_key/key.pem"
+    expect_refusal "--security $work/bad_key: key.pem does not match cert.pem" \
+      "$flight_node" "${dds[@]}" --security "$work/bad_key"
+    expect_refusal "permissions.p7s: partition 'elsewhere' is not in the grant" \
+      "$sim_node" --pacing lockstep --realsw=false --tmax 60 --Nw 2 --Np 4 --progress 0 \
+      --output "$work/out" --domain_id "$domain" --partition elsewhere --security "$work/pki/sim"
+    cp -r "$work/pki/viewer" "$work/same_ca"
+    cp "$work/same_ca/identity_ca.pem" "$work/same_ca/permissions_ca.pem"
+    expect_refusal "permissions_ca.pem is the identity CA" \
+      env DISPLAY= "$viewer_node" "${dds[@]}" --security "$work/same_ca"
+    # Good folders pass the check: the viewer then stops at the missing display, the flight
+    # node after waiting 1 s for a sim, sim_node after waiting 1 s for a flight node.
+    expect_refusal "no X display" env DISPLAY= "$viewer_node" "${dds[@]}" --security "$work/pki/viewer"
+    out=$("$flight_node" "${dds[@]}" --security "$work/pki/flight" --wait-timeout 1 2>&1)
+    printf '%s\n' "$out" | grep -q "security" && fail "flight_node: $out"
+    out=$("$sim_node" --pacing lockstep --realsw=false --tmax 60 --Nw 2 --Np 4 --progress 0 \
+      --output "$work/out" --domain_id "$domain" --partition "$partition" \
+      --security "$work/pki/sim" --flight_wait_first 1 --flight_lost_policy stop 2>&1)
+    printf '%s\n' "$out" | grep -q "security" && fail "sim_node: $out"
+    printf '%s\n' "$out" | grep -q "flight" || fail "sim_node did not get to waiting: $out"
     ;;
   *)
     fail "unknown scenario '$scenario'"
