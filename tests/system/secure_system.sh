@@ -20,6 +20,9 @@
 #   gap_timeout     secured run; rtps_inject.py --gap sends forged RTPS GAP messages (accepted
 #                   by Fast DDS 2.9.1 under every governance) for the flight node's next
 #                   answers: the lost answer is a fault after the lock-step timeout, not a hang
+#   sim_node_lockstep  sim_node and flight_node (spin_control, 1 h of a 6-tether rig) in secured
+#                   lock-step: the CSV time series is byte-identical to the free in-process
+#                   run's, and sim_node's summary names one Actuators writer
 #   preflight       sim_node, flight_node and viewer_node each refuse a broken security folder
 #                   with the preflight check's sentence (before any participant exists), and
 #                   get past the check with a good one
@@ -145,6 +148,24 @@ case "$scenario" in
       echo "gap_timeout: forged GAPs dropped an answer; lock-step timed out after ${elapsed} s"
     fi
     [ "$elapsed" -lt 60 ] || fail "took ${elapsed} s: the lost answer was not a timeout"
+    ;;
+  sim_node_lockstep)
+    make_pkis
+    rig=(--realsw=false --Nw 6 --Np 8 --L0init 2000 --reel_stored_init 1000 --dt_output 60
+         --output_format csv --threads 1 --eventfile= --progress 0 --tmax 3600)
+    "$sim_node" "${rig[@]}" --pacing free --algorithm spin_control --output "$work/free" \
+      >"$work/free.log" 2>&1 || fail "free run failed"
+    "$flight_node" "${dds[@]}" --quiet --algorithm spin_control --security "$work/pki/flight" \
+      >"$work/flight.log" 2>&1 &
+    pids+=($!)
+    "$sim_node" "${rig[@]}" --pacing lockstep --domain_id "$domain" --partition "$partition" \
+      --security "$work/pki/sim" --output "$work/secure" >"$work/secure.log" 2>&1 ||
+      fail "secured lock-step sim_node failed"
+    cmp "$work/free.csv" "$work/secure.csv" || fail "secured lock-step CSV differs from the free run"
+    writers=$(grep -c "actuators from writer .* (secure mode)" "$work/secure.log")
+    [ "$writers" -eq 1 ] || fail "$writers Actuators writers in sim_node's summary, expected 1"
+    grep "lock-step \|actuators from writer" "$work/secure.log"
+    echo "sim_node_lockstep: $(($(wc -l <"$work/free.csv") - 1)) records identical (secured lock-step vs free)"
     ;;
   preflight)
     make_pkis
