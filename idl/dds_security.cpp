@@ -71,20 +71,19 @@ Owned<X509> load_certificate(const std::string& dir, const std::string& path) {
   return cert;
 }
 
-std::string subject_rfc2253(X509* cert) {
+// A name as PKI-DH compares it: RFC 2253 order (most specific first), e.g. "CN=a,O=b,C=FI".
+std::string rfc2253(const X509_NAME* name) {
   Owned<BIO> bio(BIO_new(BIO_s_mem()));
-  X509_NAME_print_ex(bio.get(), X509_get_subject_name(cert), 0, XN_FLAG_RFC2253);
+  X509_NAME_print_ex(bio.get(), name, 0, XN_FLAG_RFC2253);
   char* data = nullptr;
   const long n = BIO_get_mem_data(bio.get(), &data);
   return std::string(data, static_cast<std::size_t>(n));
 }
-
+std::string subject_rfc2253(X509* cert) {
+  return rfc2253(X509_get_subject_name(cert));
+}
 std::string issuer_rfc2253(X509* cert) {
-  Owned<BIO> bio(BIO_new(BIO_s_mem()));
-  X509_NAME_print_ex(bio.get(), X509_get_issuer_name(cert), 0, XN_FLAG_RFC2253);
-  char* data = nullptr;
-  const long n = BIO_get_mem_data(bio.get(), &data);
-  return std::string(data, static_cast<std::size_t>(n));
+  return rfc2253(X509_get_issuer_name(cert));
 }
 
 // A store trusting only `ca`, verifying at time `now`, for any purpose (a CA that signs
