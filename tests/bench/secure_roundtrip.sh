@@ -19,7 +19,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d /tmp/ves_secure_bench.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 "$here/../../scripts/ves-pki" --partitions 'ves_bench_*' "$work/pki" >/dev/null
-domain=131  # secure mode's block of domain ids (125..134), above its system tests (125..130)
+domain=132  # secure mode's block of domain ids (125..134), above its system tests (125..131)
 bench=(--bench --nw 70 --ticks 1000 --work-us 4000 --poll-us 2000 --check none "$@")
 
 # run_one plain|secure: prints "median p99" [ms] of one run.

@@ -142,12 +142,14 @@ endforeach()
 list(APPEND ves_system_domains 209)
 
 # Secure mode (secure_system.sh, docs/security.md): rogues against a secured lock-step run;
-# domain ids 125..130.
+# domain ids 125..131.
 add_executable(rogue_actuators rogue_actuators.cpp)
 target_link_libraries(rogue_actuators PRIVATE ves_dds)
+add_dependencies(rogue_actuators scene_probe)
 ves_target_warnings(rogue_actuators)
 set(ves_secure_domain 125)
-foreach(scenario rogues control_rogue control_inject gap_timeout preflight sim_node_lockstep)
+foreach(scenario rogues control_rogue control_inject gap_timeout preflight sim_node_lockstep
+                 viewer_role)
   add_test(NAME system_secure_${scenario}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/secure_system.sh ${scenario}
                    $<TARGET_FILE:fake_sim> $<TARGET_FILE:flight_node>

@@ -1,6 +1,6 @@
 // scene_probe: a minimal late-joining viewer for the system tests of sim_node.
 //
-//   scene_probe --domain N --partition P [--key K] [--timeout S]
+//   scene_probe --domain N --partition P [--key K] [--timeout S] [--security DIR]
 //
 // Joins the domain (typically after sim_node has been running for a while), waits for the first
 // Scene sample and checks that this one sample already holds the current state and the history
@@ -41,8 +41,11 @@ int main(int argc, char** argv) {
       key = argv[i + 1];
     else if (a == "--timeout")
       timeout_s = std::atof(argv[i + 1]);
+    else if (a == "--security")
+      cfg.security_dir = argv[i + 1];
     else
-      return fail("usage: scene_probe --domain N --partition P [--key K] [--timeout S]");
+      return fail(
+          "usage: scene_probe --domain N --partition P [--key K] [--timeout S] [--security DIR]");
   }
   const auto t0 = Clock::now();
   const auto deadline =

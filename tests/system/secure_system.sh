@@ -23,6 +23,10 @@
 #   sim_node_lockstep  sim_node and flight_node (spin_control, 1 h of a 6-tether rig) in secured
 #                   lock-step: the CSV time series is byte-identical to the free in-process
 #                   run's, and sim_node's summary names one Actuators writer
+#   viewer_role     a secured sim_node (real time, Scene for viewers): a viewer with the viewer's
+#                   folder (scene_probe) gets Scene and its key request (UserRequest) is
+#                   handled; the same probe without security gets nothing, and with the flight
+#                   node's folder (no permission for Scene or UserRequests) it is refused
 #   preflight       sim_node, flight_node and viewer_node each refuse a broken security folder
 #                   with the preflight check's sentence (before any participant exists), and
 #                   get past the check with a good one
@@ -166,6 +170,26 @@ case "$scenario" in
     [ "$writers" -eq 1 ] || fail "$writers Actuators writers in sim_node's summary, expected 1"
     grep "lock-step \|actuators from writer" "$work/secure.log"
     echo "sim_node_lockstep: $(($(wc -l <"$work/free.csv") - 1)) records identical (secured lock-step vs free)"
+    ;;
+  viewer_role)
+    make_pkis
+    probe=$(dirname "$fake_sim")/scene_probe
+    "$sim_node" --realsw=false --Nw 6 --Np 8 --L0init 2000 --reel_stored_init 1000 --dt_output 60 \
+      --output_format csv --threads 1 --eventfile= --progress 0 --pacing realtime --speed 2000 \
+      --tmax 360000 --publish_scene true --scene_rate 5 --domain_id "$domain" \
+      --partition "$partition" --security "$work/pki/sim" --output "$work/rt" >"$work/sim.log" 2>&1 &
+    pids+=($!)
+    "$probe" "${dds[@]}" --security "$work/pki/viewer" --key d --timeout 20 >"$work/probe.log" 2>&1 ||
+      fail "the secured viewer: $(cat "$work/probe.log")"
+    cat "$work/probe.log"
+    "$probe" "${dds[@]}" --key d --timeout 4 >"$work/probe_plain.log" 2>&1 &&
+      fail "a viewer without security got the sim's Scene"
+    grep -q "no Scene sample within the timeout" "$work/probe_plain.log" ||
+      fail "the unsecured probe: $(cat "$work/probe_plain.log")"
+    "$probe" "${dds[@]}" --security "$work/pki/flight" --key d --timeout 4 \
+      >"$work/probe_flight.log" 2>&1 && fail "the flight role got the Scene"
+    echo "viewer_role: without security: $(grep -v 'Error\]\|->' "$work/probe_plain.log" | tail -1)"
+    echo "viewer_role: flight folder: $(grep -v 'Error\]\|->' "$work/probe_flight.log" | tail -1)"
     ;;
   preflight)
     make_pkis
