@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <string>
 
 #include "probe_link.hpp"
@@ -50,7 +51,13 @@ int main(int argc, char** argv) {
   const auto t0 = Clock::now();
   const auto deadline =
       t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
-  ves::test::ProbeLink link(cfg);
+  std::unique_ptr<ves::test::ProbeLink> probe_link;
+  try {
+    probe_link = std::make_unique<ves::test::ProbeLink>(cfg);
+  } catch (const std::exception& e) {  // e.g. secure mode refusing this role an endpoint
+    return fail(e.what());
+  }
+  ves::test::ProbeLink& link = *probe_link;
   ves::idl::Scene sample;
   if (!link.next_scene(deadline, sample)) return fail("no Scene sample within the timeout");
   const double first_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();

@@ -188,6 +188,8 @@ case "$scenario" in
       fail "the unsecured probe: $(cat "$work/probe_plain.log")"
     "$probe" "${dds[@]}" --security "$work/pki/flight" --key d --timeout 4 \
       >"$work/probe_flight.log" 2>&1 && fail "the flight role got the Scene"
+    grep -q "FAIL: ves::dds::Reader: cannot create the reader of 'ves/scene'" \
+      "$work/probe_flight.log" || fail "the flight role: $(cat "$work/probe_flight.log")"
     echo "viewer_role: without security: $(grep -v 'Error\]\|->' "$work/probe_plain.log" | tail -1)"
     echo "viewer_role: flight folder: $(grep -v 'Error\]\|->' "$work/probe_flight.log" | tail -1)"
     ;;
