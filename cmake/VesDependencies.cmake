@@ -1,7 +1,7 @@
 # Finds every dependency of vesvision. A missing one stops configure with the Debian package
 # that provides it (scripts/install-deps installs them all).
 # With VES_FLIGHT_ONLY only what flight_node needs is looked for: Threads, Fast CDR, Fast DDS,
-# fastddsgen (and GoogleTest with VES_BUILD_TESTS); no pkg-config, Eigen, OpenMP, Lua, netCDF,
+# fastddsgen, OpenSSL (and GoogleTest with VES_BUILD_TESTS); no pkg-config, Eigen, OpenMP, Lua, netCDF,
 # GL or Google Benchmark (docs/flight_api.md, "Building flight_node alone").
 
 # ves_require(FOUND_VAR "what" debian-package [note]): stops configure naming the package.
