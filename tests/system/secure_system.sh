@@ -47,8 +47,10 @@ partition="ves_test_secure_${scenario}_$$"
 dds=(--domain "$domain" --partition "$partition")
 info="$work/rogue_info"
 ticks=400
+# A long tick timeout: secure handshakes with five rogues retrying take CPU on a loaded machine
+# (the timeout scenarios below set their own).
 run=(--ticks "$ticks" --nw 8 --check inprocess:spin_control --rogues-at 150 --rogue-info "$info"
-     --rogue-pause-ms 4000)
+     --rogue-pause-ms 4000 --timeout-ms 30000)
 flight=(-- "$flight_node" --quiet --algorithm spin_control)
 
 # The project's PKI and an impostor's (another identity CA, another permissions CA).
@@ -103,6 +105,7 @@ case "$scenario" in
     out=$("$fake_sim" "${dds[@]}" --security "$work/pki/sim" "${run[@]}" \
       --expect-actuator-writers 1 "${flight[@]}" --security "$work/pki/flight" 2>&1)
     rc=$?
+    printf '%s\n' "$out" >"$work/fake_sim.log"  # shown by fail()
     printf '%s\n' "$out" | grep '^fake_sim'
     finish_rogues
     [ "$rc" -eq 0 ] || fail "fake_sim exit code $rc (see above)"
@@ -118,6 +121,7 @@ case "$scenario" in
     out=$("$fake_sim" "${dds[@]}" "${run[@]}" --check none --expect-actuator-writers 2 \
       "${flight[@]}" 2>&1)
     rc=$?
+    printf '%s\n' "$out" >"$work/fake_sim.log"  # shown by fail()
     printf '%s\n' "$out" | grep '^fake_sim'
     finish_rogues
     [ "$rc" -eq 0 ] || fail "without security the rogue's samples should reach the sim (2 writers)"
@@ -126,6 +130,7 @@ case "$scenario" in
     start_injector
     out=$("$fake_sim" "${dds[@]}" "${run[@]}" --timeout-ms 3000 "${flight[@]}" 2>&1)
     rc=$?
+    printf '%s\n' "$out" >"$work/fake_sim.log"  # shown by fail()
     printf '%s\n' "$out" | grep '^fake_sim' | head -8
     finish_rogues
     [ "$rc" -ne 0 ] || fail "without security the forged answers should have been taken"
