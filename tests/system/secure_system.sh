@@ -53,9 +53,14 @@ run=(--ticks "$ticks" --nw 8 --check inprocess:spin_control --rogues-at 150 --ro
      --rogue-pause-ms 4000 --timeout-ms 30000)
 flight=(-- "$flight_node" --quiet --algorithm spin_control)
 
-# The project's PKI and an impostor's (another identity CA, another permissions CA).
-make_pkis() {
+# The project's PKI.
+make_pki() {
   "$pki_script" --partitions 'ves_test_*' "$work/pki" >"$work/pki.log" 2>&1 || fail "ves-pki"
+}
+# The project's PKI, an impostor's (another identity CA, another permissions CA) and an
+# insider's folder.
+make_pkis() {
+  make_pki
   "$pki_script" --partitions 'ves_test_*' "$work/other" >>"$work/pki.log" 2>&1 || fail "ves-pki other"
   # The insider with self-made permissions: the viewer's identity, the flight node's grant with
   # the viewer's subject, governance and permissions signed by a permissions CA of its own.
@@ -138,7 +143,7 @@ case "$scenario" in
       fail "no forged answer was taken (expected: commands differ)"
     ;;
   gap_timeout)
-    make_pkis
+    make_pki
     start_injector --gap
     start=$(date +%s)
     out=$("$fake_sim" "${dds[@]}" --security "$work/pki/sim" "${run[@]}" --timeout-ms 3000 \
@@ -159,7 +164,7 @@ case "$scenario" in
     [ "$elapsed" -lt 60 ] || fail "took ${elapsed} s: the lost answer was not a timeout"
     ;;
   sim_node_lockstep)
-    make_pkis
+    make_pki
     rig=(--realsw=false --Nw 6 --Np 8 --L0init 2000 --reel_stored_init 1000 --dt_output 60
          --output_format csv --threads 1 --eventfile= --progress 0 --tmax 3600)
     "$sim_node" "${rig[@]}" --pacing free --algorithm spin_control --output "$work/free" \
@@ -177,7 +182,7 @@ case "$scenario" in
     echo "sim_node_lockstep: $(($(wc -l <"$work/free.csv") - 1)) records identical (secured lock-step vs free)"
     ;;
   viewer_role)
-    make_pkis
+    make_pki
     probe=$(dirname "$fake_sim")/scene_probe
     "$sim_node" --realsw=false --Nw 6 --Np 8 --L0init 2000 --reel_stored_init 1000 --dt_output 60 \
       --output_format csv --threads 1 --eventfile= --progress 0 --pacing realtime --speed 2000 \
@@ -199,7 +204,7 @@ case "$scenario" in
     echo "viewer_role: flight folder: $(grep -v 'Error\]\|->' "$work/probe_flight.log" | tail -1)"
     ;;
   preflight)
-    make_pkis
+    make_pki
     # expect_refusal TEXT COMMAND...: exit code 1..127 and TEXT in the output.
     expect_refusal() {
       local text=$1
