@@ -143,17 +143,17 @@ list(APPEND ves_system_domains 209)
 
 # Secure mode (secure_system.sh, docs/security.md): rogues against a secured lock-step run;
 # domain ids 125..131.
-add_executable(rogue_actuators rogue_actuators.cpp)
-target_link_libraries(rogue_actuators PRIVATE ves_dds)
-add_dependencies(rogue_actuators scene_probe)
-ves_target_warnings(rogue_actuators)
+add_executable(rogue_publisher rogue_publisher.cpp)
+target_link_libraries(rogue_publisher PRIVATE ves_dds)
+add_dependencies(rogue_publisher scene_probe)
+ves_target_warnings(rogue_publisher)
 set(ves_secure_domain 125)
 foreach(scenario rogues control_rogue control_inject gap_timeout preflight sim_node_lockstep
                  viewer_role)
   add_test(NAME system_secure_${scenario}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/secure_system.sh ${scenario}
                    $<TARGET_FILE:fake_sim> $<TARGET_FILE:flight_node>
-                   $<TARGET_FILE:rogue_actuators> ${ves_secure_domain}
+                   $<TARGET_FILE:rogue_publisher> ${ves_secure_domain}
                    $<TARGET_FILE:sim_node> $<TARGET_FILE:viewer_node>)
   set_tests_properties(system_secure_${scenario} PROPERTIES LABELS system TIMEOUT 120)
   list(APPEND ves_system_domains ${ves_secure_domain})

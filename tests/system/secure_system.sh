@@ -2,7 +2,7 @@
 # System tests of secure mode (docs/security.md, issue 17): fake_sim (the sim side, counting
 # every Actuators sample per writer GUID) and the real flight_node fly a lock-step run while
 # rogues try to command the sim.
-#   secure_system.sh SCENARIO FAKE_SIM FLIGHT_NODE ROGUE_ACTUATORS DOMAIN [SIM_NODE VIEWER_NODE]
+#   secure_system.sh SCENARIO FAKE_SIM FLIGHT_NODE ROGUE_PUBLISHER DOMAIN [SIM_NODE VIEWER_NODE]
 # Scenarios:
 #   rogues          secured run (scripts/ves-pki) against five rogues acting while the sim
 #                   pauses after tick 150: a participant without security; an insider (the
@@ -26,7 +26,9 @@
 #   viewer_role     a secured sim_node (real time, Scene for viewers): a viewer with the viewer's
 #                   folder (scene_probe) gets Scene and its key request (UserRequest) is
 #                   handled; the same probe without security gets nothing, and with the flight
-#                   node's folder (no permission for Scene or UserRequests) it is refused
+#                   node's folder (no permission for Scene or UserRequests) it is refused;
+#                   key requests of rogues (no security; the flight identity with permissions
+#                   signed by a permissions CA of its own) never reach the events file
 #   preflight       sim_node, flight_node and viewer_node each refuse a broken security folder
 #                   with the preflight check's sentence (before any participant exists), and
 #                   get past the check with a good one
@@ -182,13 +184,31 @@ case "$scenario" in
     echo "sim_node_lockstep: $(($(wc -l <"$work/free.csv") - 1)) records identical (secured lock-step vs free)"
     ;;
   viewer_role)
-    make_pki
+    make_pkis
+    # The insider's folder with the flight node's identity: it may publish UserRequests by the
+    # permissions its own CA signed.
+    cp "$work/pki/flight/"{cert.pem,key.pem} "$work/insider/"
+    sed 's#<topic>ves/actuators</topic>#<topic>ves/user_requests</topic>#' \
+      "$work/pki/flight/permissions.p7s.xml" >"$work/insider/permissions.xml"
+    openssl smime -sign -text -in "$work/insider/permissions.xml" -signer "$work/insider/permissions_ca.pem" \
+      -inkey "$work/insider/ca.key" -out "$work/insider/permissions.p7s" || fail "insider permissions"
     probe=$(dirname "$fake_sim")/scene_probe
-    "$sim_node" --realsw=false --Nw 6 --Np 8 --L0init 2000 --reel_stored_init 1000 --dt_output 60 \
-      --output_format csv --threads 1 --eventfile= --progress 0 --pacing realtime --speed 2000 \
-      --tmax 360000 --publish_scene true --scene_rate 5 --domain_id "$domain" \
-      --partition "$partition" --security "$work/pki/sim" --output "$work/rt" >"$work/sim.log" 2>&1 &
-    pids+=($!)
+    rt_rig=(--realsw=false --Nw 6 --Np 8 --L0init 2000 --reel_stored_init 1000 --dt_output 60
+            --output_format csv --threads 1 --eventfile= --progress 0 --pacing realtime
+            --speed 2000 --tmax 360000 --publish_scene true --scene_rate 5)
+    "$sim_node" "${rt_rig[@]}" --domain_id "$domain" --partition "$partition" \
+      --security "$work/pki/sim" --output "$work/rt" >"$work/sim.log" 2>&1 &
+    sim_pid=$!
+    pids+=($sim_pid)
+    rogue_pids=()
+    for name in plain insider_own_ca; do
+      security=()
+      [ "$name" = insider_own_ca ] && security=(--security "$work/insider")
+      "$rogue" --name "$name" --user-requests --for-ms 6000 "${dds[@]}" "${security[@]}" \
+        >"$work/rogue_$name.log" 2>&1 &
+      rogue_pids+=($!)
+      pids+=($!)
+    done
     "$probe" "${dds[@]}" --security "$work/pki/viewer" --key d --timeout 20 >"$work/probe.log" 2>&1 ||
       fail "the secured viewer: $(cat "$work/probe.log")"
     cat "$work/probe.log"
@@ -200,6 +220,24 @@ case "$scenario" in
       >"$work/probe_flight.log" 2>&1 && fail "the flight role got the Scene"
     grep -q "FAIL: ves::dds::Reader: cannot create the reader of 'ves/scene'" \
       "$work/probe_flight.log" || fail "the flight role: $(cat "$work/probe_flight.log")"
+    wait "${rogue_pids[@]}"
+    cat "$work"/rogue_*.log | grep "^rogue"
+    grep -q "forged UserRequests written" "$work/rogue_plain.log" || fail "rogue_plain did not run"
+    kill -TERM "$sim_pid"
+    wait "$sim_pid"
+    grep -q "scene_probe" "$work/rt.events.csv" || fail "the viewer's key is not in the events file"
+    grep -q "rogue" "$work/rt.events.csv" && fail "a rogue's key request reached the sim: $(grep rogue "$work/rt.events.csv" | head -3)"
+    # Control: without security the same rogue's key requests do reach a sim.
+    "$sim_node" "${rt_rig[@]}" --domain_id "$domain" --partition "${partition}_plain" \
+      --output "$work/plain" >"$work/sim_plain.log" 2>&1 &
+    sim_pid=$!
+    pids+=($sim_pid)
+    "$rogue" --name plain --user-requests --for-ms 4000 --domain "$domain" \
+      --partition "${partition}_plain" >"$work/rogue_control.log" 2>&1
+    kill -TERM "$sim_pid"
+    wait "$sim_pid"
+    grep -q "rogue plain" "$work/plain.events.csv" ||
+      fail "control: the unsecured rogue's key requests did not reach an unsecured sim"
     echo "viewer_role: without security: $(grep -v 'Error\]\|->' "$work/probe_plain.log" | tail -1)"
     echo "viewer_role: flight folder: $(grep -v 'Error\]\|->' "$work/probe_flight.log" | tail -1)"
     ;;

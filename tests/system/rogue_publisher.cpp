@@ -1,17 +1,19 @@
-// rogue_actuators: a DDS participant that tries to command a running sim (secure_system.sh).
+// rogue_publisher: a DDS participant that tries to command a running sim (secure_system.sh).
 //
 // It joins with the DDS options it is given (with or without --security: no security, an
 // insider's or an impostor's folder), creates an Actuators writer, waits for --info FILE
 // (written by fake_sim --rogue-info: "RUN_ID NEXT_TICK ..."), then publishes forged answers
-// for the next ticks of that run for --for-ms. Whether any of them reached the sim is counted
-// on the sim's side (fake_sim --expect-actuator-writers); this program only reports what it
-// could do. A participant or writer that DDS Security refuses locally is reported and is not
-// an error (exit code 0): that is one of the outcomes secure mode should give.
+// for the next ticks of that run for --for-ms. With --user-requests it publishes key requests
+// (UserRequest, key "d", source "rogue NAME") instead, at once, with no --info. Whether any of them
+// reached the sim is counted on the sim's side (fake_sim --expect-actuator-writers); this program
+// only reports what it could do. A participant or writer that DDS Security refuses locally is
+// reported and is not an error (exit code 0): that is one of the outcomes secure mode should give.
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
@@ -28,10 +30,39 @@ using ves::dds::Millis;
 
 int usage(const char* why) {
   std::fprintf(stderr,
-               "rogue_actuators: %s\n"
-               "usage: rogue_actuators --name NAME --info FILE [--for-ms N] [DDS options]\n%s",
+               "rogue_publisher: %s\n"
+               "usage: rogue_publisher --name NAME (--info FILE | --user-requests) [--for-ms N] "
+               "[DDS options]\n%s",
                why, ves::dds::dds_options_usage().c_str());
   return 2;
+}
+
+// --user-requests: key requests as a viewer sends them, for `for_ms`.
+int publish_user_requests(const ves::dds::DdsConfig& config, const std::string& name, int for_ms) {
+  using RequestWriter = ves::dds::Writer<ves::idl::UserRequest, ves::idl::UserRequestPubSubType>;
+  std::unique_ptr<ves::dds::Participant> participant;
+  std::unique_ptr<RequestWriter> writer;
+  try {
+    participant = std::make_unique<ves::dds::Participant>(config);
+    writer = std::make_unique<RequestWriter>(*participant, ves::dds::kUserRequestsTopic,
+                                             "ves_user_requests_writer");
+  } catch (const std::exception& e) {
+    std::printf("rogue %s: refused locally: %s\n", name.c_str(), e.what());
+    return 0;
+  }
+  int written = 0, max_matched = 0;
+  for (const auto end = Clock::now() + Millis(for_ms); Clock::now() < end;) {
+    ves::UserRequestData request;
+    request.key = "d";
+    request.source = "rogue " + name;
+    auto sample = ves::dds::to_idl(request);
+    if (writer->write(sample)) ++written;
+    max_matched = std::max(max_matched, writer->matched());
+    std::this_thread::sleep_for(Millis(50));
+  }
+  std::printf("rogue %s: %d forged UserRequests written, at most %d sim readers matched\n",
+              name.c_str(), written, max_matched);
+  return 0;
 }
 
 }  // namespace
@@ -41,12 +72,17 @@ int main(int argc, char** argv) {
   ves::dds::DdsConfig config;
   std::string name = "rogue", info_file;
   int for_ms = 3000;
+  bool user_requests = false;
   try {
     for (std::size_t i = 0; i < args.size(); ++i) {
       if (ves::dds::take_dds_option(args, i, config)) continue;
       if (args[i] == "--help") {
         usage("a test program of secure mode (tests/system/secure_system.sh)");
         return 0;
+      }
+      if (args[i] == "--user-requests") {
+        user_requests = true;
+        continue;
       }
       if (i + 1 >= args.size()) return usage(("bad argument " + args[i]).c_str());
       if (args[i] == "--name")
@@ -61,8 +97,9 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     return usage(e.what());
   }
-  if (info_file.empty()) return usage("--info FILE is required");
+  if (info_file.empty() && !user_requests) return usage("--info FILE is required");
   config.node_name = name;
+  if (user_requests) return publish_user_requests(config, name, for_ms);
 
   std::unique_ptr<ves::dds::Participant> participant;
   std::unique_ptr<ves::dds::Writer<ves::idl::Actuators, ves::idl::ActuatorsPubSubType>> writer;
