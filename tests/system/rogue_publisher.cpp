@@ -1,13 +1,14 @@
 // rogue_publisher: a DDS participant that tries to command a running sim (secure_system.sh).
 //
 // It joins with the DDS options it is given (with or without --security: no security, an
-// insider's or an impostor's folder), creates an Actuators writer, waits for --info FILE
-// (written by fake_sim --rogue-info: "RUN_ID NEXT_TICK ..."), then publishes forged answers
-// for the next ticks of that run for --for-ms. With --user-requests it publishes key requests
-// (UserRequest, key "d", source "rogue NAME") instead, at once, with no --info. Whether any of them
-// reached the sim is counted on the sim's side (fake_sim --expect-actuator-writers); this program
-// only reports what it could do. A participant or writer that DDS Security refuses locally is
-// reported and is not an error (exit code 0): that is one of the outcomes secure mode should give.
+// insider's or an impostor's folder) once --info FILE appears (written by fake_sim
+// --rogue-info: "RUN_ID NEXT_TICK ..."), creates an Actuators writer and publishes forged
+// answers for the next ticks of that run for --for-ms. With --user-requests it publishes key
+// requests (UserRequest, key "d", source "rogue NAME") instead, at once, with no --info. Whether
+// any of them reached the sim is counted on the sim's side (fake_sim --expect-actuator-writers);
+// this program only reports what it could do. A participant or writer that DDS Security refuses
+// locally is reported and is not an error (exit code 0): that is one of the outcomes secure mode
+// should give.
 #include <unistd.h>
 
 #include <chrono>
@@ -101,18 +102,9 @@ int main(int argc, char** argv) {
   config.node_name = name;
   if (user_requests) return publish_user_requests(config, name, for_ms);
 
-  std::unique_ptr<ves::dds::Participant> participant;
-  std::unique_ptr<ves::dds::Writer<ves::idl::Actuators, ves::idl::ActuatorsPubSubType>> writer;
-  try {
-    participant = std::make_unique<ves::dds::Participant>(config);
-    writer = std::make_unique<ves::dds::Writer<ves::idl::Actuators, ves::idl::ActuatorsPubSubType>>(
-        *participant, ves::dds::kActuatorsTopic, "ves_actuators_writer");
-  } catch (const std::exception& e) {
-    std::printf("rogue %s: refused locally: %s\n", name.c_str(), e.what());
-    return 0;
-  }
-
-  // Wait (handshakes go on meanwhile) for what an eavesdropper would know of the run.
+  // Wait for what an eavesdropper would know of the run; join only then, as a rogue joining a
+  // running system does (rogues handshaking all along slow the real handshake on a loaded
+  // machine, which is not what this test is about).
   unsigned long long run_id = 0, next_tick = 0;
   for (const auto deadline = Clock::now() + std::chrono::seconds(60);;) {
     std::ifstream in(info_file);
@@ -122,6 +114,17 @@ int main(int argc, char** argv) {
       return 1;
     }
     std::this_thread::sleep_for(Millis(20));
+  }
+
+  std::unique_ptr<ves::dds::Participant> participant;
+  std::unique_ptr<ves::dds::Writer<ves::idl::Actuators, ves::idl::ActuatorsPubSubType>> writer;
+  try {
+    participant = std::make_unique<ves::dds::Participant>(config);
+    writer = std::make_unique<ves::dds::Writer<ves::idl::Actuators, ves::idl::ActuatorsPubSubType>>(
+        *participant, ves::dds::kActuatorsTopic, "ves_actuators_writer");
+  } catch (const std::exception& e) {
+    std::printf("rogue %s: refused locally: %s\n", name.c_str(), e.what());
+    return 0;
   }
 
   int written = 0, max_matched = 0;

@@ -4,8 +4,8 @@
 # rogues try to command the sim.
 #   secure_system.sh SCENARIO FAKE_SIM FLIGHT_NODE ROGUE_PUBLISHER DOMAIN [SIM_NODE VIEWER_NODE]
 # Scenarios:
-#   rogues          secured run (scripts/ves-pki) against five rogues acting while the sim
-#                   pauses after tick 150: a participant without security; an insider (the
+#   rogues          secured run (scripts/ves-pki) against five rogues joining and acting while
+#                   the sim pauses (6 s) after tick 150: a participant without security; an insider (the
 #                   viewer's valid identity, whose permissions do not allow Actuators); the
 #                   same insider with permissions it signed with a permissions CA of its own;
 #                   an impostor with a complete PKI of another CA; and rtps_inject.py, raw UDP
@@ -52,7 +52,7 @@ ticks=400
 # A long tick timeout: secure handshakes with five rogues retrying take CPU on a loaded machine
 # (the timeout scenarios below set their own).
 run=(--ticks "$ticks" --nw 8 --check inprocess:spin_control --rogues-at 150 --rogue-info "$info"
-     --rogue-pause-ms 4000 --timeout-ms 30000)
+     --rogue-pause-ms 6000 --timeout-ms 30000)
 flight=(-- "$flight_node" --quiet --algorithm spin_control)
 
 # The project's PKI.
@@ -84,7 +84,7 @@ make_pkis() {
 start_rogue() {
   local name=$1
   shift
-  "$rogue" --name "$name" --info "$info" --for-ms 3500 "${dds[@]}" "$@" >"$work/$name.log" 2>&1 &
+  "$rogue" --name "$name" --info "$info" --for-ms 5000 "${dds[@]}" "$@" >"$work/$name.log" 2>&1 &
   pids+=($!)
 }
 start_injector() {
