@@ -1,6 +1,6 @@
 // scene_probe: a minimal late-joining viewer for the system tests of sim_node.
 //
-//   scene_probe --domain N --partition P [--key K] [--timeout S]
+//   scene_probe --domain N --partition P [--key K] [--timeout S] [--security DIR]
 //
 // Joins the domain (typically after sim_node has been running for a while), waits for the first
 // Scene sample and checks that this one sample already holds the current state and the history
@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <string>
 
 #include "probe_link.hpp"
@@ -41,13 +42,22 @@ int main(int argc, char** argv) {
       key = argv[i + 1];
     else if (a == "--timeout")
       timeout_s = std::atof(argv[i + 1]);
+    else if (a == "--security")
+      cfg.security_dir = argv[i + 1];
     else
-      return fail("usage: scene_probe --domain N --partition P [--key K] [--timeout S]");
+      return fail(
+          "usage: scene_probe --domain N --partition P [--key K] [--timeout S] [--security DIR]");
   }
   const auto t0 = Clock::now();
   const auto deadline =
       t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
-  ves::test::ProbeLink link(cfg);
+  std::unique_ptr<ves::test::ProbeLink> probe_link;
+  try {
+    probe_link = std::make_unique<ves::test::ProbeLink>(cfg);
+  } catch (const std::exception& e) {  // e.g. secure mode refusing this role an endpoint
+    return fail(e.what());
+  }
+  ves::test::ProbeLink& link = *probe_link;
   ves::idl::Scene sample;
   if (!link.next_scene(deadline, sample)) return fail("no Scene sample within the timeout");
   const double first_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
