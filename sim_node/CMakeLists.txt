@@ -10,6 +10,11 @@ ves_add_module(ves_electric physics/electric LIBS ves_common)
 ves_add_module(ves_thermal physics/thermal LIBS ves_common)
 ves_add_module(ves_bodies physics/bodies LIBS ves_integrators OpenMP::OpenMP_CXX)
 ves_add_module(ves_string physics/string LIBS ves_common ves_electric ves_thermal OpenMP::OpenMP_CXX)
+# The string engine's hot loops (string_rig_step.cpp) vectorise only when comparisons may be
+# if-converted (-fno-trapping-math: nothing here reads FP exception flags) and sqrt needs no errno
+# branch (-fno-math-errno). Neither changes a computed value (no reassociation, no contraction:
+# -ffp-contract=off stays), so results are bitwise those of the default flags.
+target_compile_options(ves_string PRIVATE -fno-math-errno -fno-trapping-math)
 
 # The whole physics core as one target.
 add_library(ves_physics INTERFACE)

@@ -1,6 +1,7 @@
-// DOP853 cost per step on the Arenstorf orbit at tol 1e-10 (2785 NFCN, 237 steps per period;
-// compare with Hairer's dop853.f on the same machine), and on a larger linear system to show
-// the cost per component of the integrator's own vector work.
+// DOP853 cost per step on the Arenstorf orbit at tol 1e-10 (2785 NFCN, 237 steps per period)
+// and on the Pleiades problem at tol 1e-10: the regression benchmarks for our integrator against
+// Hairer's dop853.f (docs/performance.md has both figures from one machine); and on a larger
+// linear system to show the cost per component of the integrator's own vector work.
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -37,6 +38,27 @@ void BM_Dop853ArenstorfTol1e10(benchmark::State& state) {
   report(state, steps, evaluations);
 }
 BENCHMARK(BM_Dop853ArenstorfTol1e10);
+
+void BM_Dop853PleiadesTol1e10(benchmark::State& state) {
+  ves::test::Pleiades problem;
+  ves::Dop853Options options;
+  options.rtol = 1e-10;
+  options.atol = 1e-10;
+  ves::Dop853 integrator(options);
+  double steps = 0, evaluations = 0;
+  for (auto _ : state) {
+    integrator.reset();
+    std::vector<double> y = ves::test::pleiades_y0();
+    double t = 0.0;
+    integrator.advance_to(problem, t, y.data(), ves::test::kPleiadesEnd);
+    benchmark::DoNotOptimize(y.data());
+    steps += static_cast<double>(integrator.counters().n_steps);
+    evaluations += static_cast<double>(integrator.counters().n_function_evals);
+  }
+  report(state, steps, evaluations);
+  state.counters["steps"] = steps / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_Dop853PleiadesTol1e10);
 
 // The right-hand side alone, 2785 evaluations: the integrator's overhead is the difference.
 void BM_ArenstorfRhsOnly(benchmark::State& state) {

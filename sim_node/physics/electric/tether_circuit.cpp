@@ -14,10 +14,12 @@ namespace {
   throw std::invalid_argument("solve_tether_circuit: " + what);
 }
 
+// The stream is built only on a failure: constructing one (its locale) per call cost more than
+// the checks (solve_tether_circuit runs for every tether at every charge-balance iteration).
 void validate(const TetherCircuitInput& in, const TetherElectricParams& p, double v_sc,
               const double* voltage_V) {
-  std::ostringstream msg;
   if (in.n_points < 2) {
+    std::ostringstream msg;
     msg << "n_points = " << in.n_points << " (a tether needs at least 2 points)";
     fail(msg.str());
   }
@@ -25,6 +27,7 @@ void validate(const TetherCircuitInput& in, const TetherElectricParams& p, doubl
   if (voltage_V == nullptr) fail("voltage_V output buffer is null");
   for (int k = 0; k + 1 < in.n_points; ++k) {
     if (!(in.segment_length_m[k] > 0.0) || !std::isfinite(in.segment_length_m[k])) {
+      std::ostringstream msg;
       msg << "segment_length_m[" << k << "] = " << in.segment_length_m[k]
           << " (must be finite and > 0)";
       fail(msg.str());
@@ -33,33 +36,40 @@ void validate(const TetherCircuitInput& in, const TetherElectricParams& p, doubl
   if (in.density_m3 != nullptr) {
     for (int k = 0; k < in.n_points; ++k) {
       if (!(in.density_m3[k] >= 0.0) || !std::isfinite(in.density_m3[k])) {
+        std::ostringstream msg;
         msg << "density_m3[" << k << "] = " << in.density_m3[k] << " (must be finite and >= 0)";
         fail(msg.str());
       }
     }
   } else if (!(in.uniform_density_m3 >= 0.0) || !std::isfinite(in.uniform_density_m3)) {
+    std::ostringstream msg;
     msg << "uniform_density_m3 = " << in.uniform_density_m3 << " (must be finite and >= 0)";
     fail(msg.str());
   }
   if (!(in.potentiometer_Ohm >= 0.0) || !std::isfinite(in.potentiometer_Ohm)) {
+    std::ostringstream msg;
     msg << "potentiometer_Ohm = " << in.potentiometer_Ohm << " (must be finite and >= 0)";
     fail(msg.str());
   }
   if (!(p.wire_radius_m > 0.0) || !std::isfinite(p.wire_radius_m)) {
+    std::ostringstream msg;
     msg << "wire_radius_m = " << p.wire_radius_m << " (must be finite and > 0)";
     fail(msg.str());
   }
   if (!(p.resistivity_Ohm_m >= 0.0) || !std::isfinite(p.resistivity_Ohm_m)) {
+    std::ostringstream msg;
     msg << "resistivity_Ohm_m = " << p.resistivity_Ohm_m << " (must be finite and >= 0)";
     fail(msg.str());
   }
   if (!(p.remote_unit_equivalent_length_m >= 0.0) ||
       !std::isfinite(p.remote_unit_equivalent_length_m)) {
+    std::ostringstream msg;
     msg << "remote_unit_equivalent_length_m = " << p.remote_unit_equivalent_length_m
         << " (must be finite and >= 0)";
     fail(msg.str());
   }
   if (!std::isfinite(v_sc)) {
+    std::ostringstream msg;
     msg << "spacecraft_potential_V = " << v_sc << " (must be finite)";
     fail(msg.str());
   }

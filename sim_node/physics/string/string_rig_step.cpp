@@ -23,6 +23,49 @@ namespace {
 
 constexpr std::int64_t kRecentreEvery = 1024;  // steps between floating-origin moves
 
+// The force kernel of one string of n points (the cost of the explicit scheme): per segment j
+// (points j, j+1) the tension (elastic + damping, tethers cannot push) and half the E-sail force
+// of Janhunen's formula (esail_force.hpp), dF/ds = K (V - V1)_+ v_perp with v_perp = v - (v.e) e,
+// evaluated algebraically without |v_perp|; then per point the tension of the outer segment
+// minus that of the inner one plus the E-sail halves of both. Branch-free loops over restrict
+// pointers: GCC vectorises both (-fopt-info-vec). Built twice (AVX2 and baseline x86-64, chosen
+// at load time): IEEE operations element by element with no contraction, so both give the same
+// bits.
+__attribute__((target_clones("avx2", "default"))) void segment_and_node_forces(
+    int n, const double* __restrict x, const double* __restrict y, const double* __restrict z,
+    const double* __restrict vx, const double* __restrict vy, const double* __restrict vz,
+    const double* __restrict rest_factor, const double* __restrict pot, double ds, double EA,
+    double cd, double K, double V1, double vwx, double vwy, double vwz, double* __restrict tension,
+    double* __restrict gx, double* __restrict gy, double* __restrict gz, double* __restrict ex,
+    double* __restrict ey, double* __restrict ez, double* __restrict fx, double* __restrict fy,
+    double* __restrict fz) {
+  for (int j = 0; j + 1 < n; ++j) {
+    const double dx = x[j + 1] - x[j], dy = y[j + 1] - y[j], dz = z[j + 1] - z[j];
+    const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double inv_len = 1.0 / std::max(len, 1e-300);
+    const double rest = ds * rest_factor[j];
+    const double rate =
+        (dx * (vx[j + 1] - vx[j]) + dy * (vy[j + 1] - vy[j]) + dz * (vz[j + 1] - vz[j])) * inv_len;
+    const double taut = len > rest ? 1.0 : 0.0;
+    const double T = taut * std::max(0.0, EA * (len / rest - 1.0) + cd * rate);
+    tension[j] = T;
+    const double g = T * inv_len;
+    gx[j] = g * dx, gy[j] = g * dy, gz[j] = g * dz;
+    const double excess = std::max(0.0, 0.5 * (pot[j] + pot[j + 1]) - V1);
+    const double c = 0.5 * K * excess * len;
+    const double vd = (vwx * dx + vwy * dy + vwz * dz) * inv_len * inv_len;
+    ex[j] = c * (vwx - vd * dx), ey[j] = c * (vwy - vd * dy), ez[j] = c * (vwz - vd * dz);
+  }
+  fx[0] = gx[0] + ex[0], fy[0] = gy[0] + ey[0], fz[0] = gz[0] + ez[0];
+  for (int k = 1; k < n - 1; ++k) {
+    fx[k] = (gx[k] - gx[k - 1]) + (ex[k] + ex[k - 1]);
+    fy[k] = (gy[k] - gy[k - 1]) + (ey[k] + ey[k - 1]);
+    fz[k] = (gz[k] - gz[k - 1]) + (ez[k] + ez[k - 1]);
+  }
+  fx[n - 1] = -gx[n - 2] + ex[n - 2], fy[n - 1] = -gy[n - 2] + ey[n - 2],
+         fz[n - 1] = -gz[n - 2] + ez[n - 2];
+}
+
 }  // namespace
 
 void StringRig::compute_point_masses(const double* lengths, double* out) const {
@@ -235,11 +278,7 @@ void StringRig::forces_string(int s) {
   const double* rest_factor = st.rest_factor.data() + off;
   const double ds = st.length_m[size_t(s)] / (n - 1);  // segment length in material [m]
   const double EA = si.EA_N, cd = si.damping_N_s_per_m;
-  // Per segment: tension (elastic + damping, tethers cannot push) and the E-sail force of
-  // Janhunen's formula (esail_force.hpp), dF/ds = K (V - V1)_+ v_perp with K = 0.18
-  // sqrt(eps0 m_p n) and v_perp = v - (v.e) e, evaluated algebraically without |v_perp|. The
-  // segment forces go to scratch first (a branch-free loop the compiler can vectorise), then
-  // to the nodes.
+  // Tension and E-sail forces per segment (to scratch) and per node: segment_and_node_forces.
   const double vwx = wind_now_.velocity_m_per_s.x(), vwy = wind_now_.velocity_m_per_s.y(),
                vwz = wind_now_.velocity_m_per_s.z();
   const double* pot = st.potential_V.data() + off;
@@ -249,35 +288,9 @@ void StringRig::forces_string(int s) {
   double* ex = seg_ex_.data() + off;
   double* ey = seg_ey_.data() + off;
   double* ez = seg_ez_.data() + off;
-  const double K = esail_coefficient_, V1 = esail_v1_;
-  for (int j = 0; j + 1 < n; ++j) {
-    const double dx = x[j + 1] - x[j], dy = y[j + 1] - y[j], dz = z[j + 1] - z[j];
-    const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
-    const double inv_len = 1.0 / std::max(len, 1e-300);
-    const double rest = ds * rest_factor[j];
-    const double rate =
-        (dx * (vx[j + 1] - vx[j]) + dy * (vy[j + 1] - vy[j]) + dz * (vz[j + 1] - vz[j])) * inv_len;
-    const double taut = len > rest ? 1.0 : 0.0;
-    const double T = taut * std::max(0.0, EA * (len / rest - 1.0) + cd * rate);
-    tension[j] = T;
-    const double g = T * inv_len;
-    gx[j] = g * dx, gy[j] = g * dy, gz[j] = g * dz;
-    // E-sail: half of the segment's force to each end node.
-    const double excess = std::max(0.0, 0.5 * (pot[j] + pot[j + 1]) - V1);
-    const double c = 0.5 * K * excess * len;
-    const double vd = (vwx * dx + vwy * dy + vwz * dz) * inv_len * inv_len;
-    ex[j] = c * (vwx - vd * dx), ey[j] = c * (vwy - vd * dy), ez[j] = c * (vwz - vd * dz);
-  }
-  // Node forces: tension of the outer segment minus that of the inner one, plus the E-sail
-  // halves of both.
-  fx[0] = gx[0] + ex[0], fy[0] = gy[0] + ey[0], fz[0] = gz[0] + ez[0];
-  for (int k = 1; k < n - 1; ++k) {
-    fx[k] = (gx[k] - gx[k - 1]) + (ex[k] + ex[k - 1]);
-    fy[k] = (gy[k] - gy[k - 1]) + (ey[k] + ey[k - 1]);
-    fz[k] = (gz[k] - gz[k - 1]) + (ez[k] + ez[k - 1]);
-  }
-  fx[n - 1] = -gx[n - 2] + ex[n - 2], fy[n - 1] = -gy[n - 2] + ey[n - 2],
-         fz[n - 1] = -gz[n - 2] + ez[n - 2];
+  const double K = esail_coefficient_;
+  segment_and_node_forces(n, x, y, z, vx, vy, vz, rest_factor, pot, ds, EA, cd, K, esail_v1_, vwx,
+                          vwy, vwz, tension, gx, gy, gz, ex, ey, ez, fx, fy, fz);
   tension[n - 1] = 0.0;
   Vec3 thrust = Vec3::Zero();
   if (K > 0.0)

@@ -81,8 +81,9 @@ double wire_temperature_rate_K_per_s(const WireThermalParams& p, double temperat
          wire_heat_capacity_J_per_mK(p);
 }
 
-double advance_wire_temperature_K(const WireThermalParams& p, double temperature_K, double sun_sine,
-                                  double illuminated_fraction, double dt_s) {
+namespace {
+
+void check_temperature_and_step(double temperature_K, double dt_s) {
   if (!(dt_s >= 0.0) || !std::isfinite(dt_s) || !(temperature_K >= 0.0) ||
       !std::isfinite(temperature_K)) {
     std::ostringstream msg;
@@ -90,7 +91,12 @@ double advance_wire_temperature_K(const WireThermalParams& p, double temperature
         << " s (both must be finite and >= 0)";
     throw std::invalid_argument(msg.str());
   }
-  validate_wire_thermal_params(p);
+}
+
+// advance_wire_temperature_K once p, T and dt have been checked (advance_tether_temperatures
+// checks p once per tether, not per point).
+double advance_checked(const WireThermalParams& p, double temperature_K, double sun_sine,
+                       double illuminated_fraction, double dt_s) {
   const double k = wire_cooling_coefficient(p);
   const double t_eq = wire_equilibrium_temperature_K(p, sun_sine, illuminated_fraction);
   const double t0 = temperature_K;
@@ -132,6 +138,15 @@ double advance_wire_temperature_K(const WireThermalParams& p, double temperature
   return u * t_eq;
 }
 
+}  // namespace
+
+double advance_wire_temperature_K(const WireThermalParams& p, double temperature_K, double sun_sine,
+                                  double illuminated_fraction, double dt_s) {
+  check_temperature_and_step(temperature_K, dt_s);
+  validate_wire_thermal_params(p);
+  return advance_checked(p, temperature_K, sun_sine, illuminated_fraction, dt_s);
+}
+
 void advance_tether_temperatures(const WireThermalParams& p, int n_points, const Vec3* positions_m,
                                  const Vec3& sun_unit, const double* illuminated_fraction,
                                  double dt_s, double* temperature_K) {
@@ -141,6 +156,7 @@ void advance_tether_temperatures(const WireThermalParams& p, int n_points, const
         << " (needs >= 2) or null positions/temperature array";
     throw std::invalid_argument(msg.str());
   }
+  validate_wire_thermal_params(p);
   for (int k = 0; k < n_points; ++k) {
     const int a = k > 0 ? k - 1 : 0;
     const int b = k < n_points - 1 ? k + 1 : n_points - 1;
@@ -149,7 +165,8 @@ void advance_tether_temperatures(const WireThermalParams& p, int n_points, const
     // A degenerate (zero-length) neighbourhood has no direction: treat it as broadside.
     const double sine = len > 0.0 ? wire_sun_sine(d / len, sun_unit) : 1.0;
     const double lit = illuminated_fraction != nullptr ? illuminated_fraction[k] : 1.0;
-    temperature_K[k] = advance_wire_temperature_K(p, temperature_K[k], sine, lit, dt_s);
+    check_temperature_and_step(temperature_K[k], dt_s);
+    temperature_K[k] = advance_checked(p, temperature_K[k], sine, lit, dt_s);
   }
 }
 

@@ -613,3 +613,40 @@ TEST(Dop853, DenseOutputMisuseThrows) {
 
 }  // namespace
 }  // namespace ves
+
+// The Pleiades problem of the DOP853 regression benchmark (tests/bench/dop853_bench.cpp): at tol
+// 1e-10 over [0, 3] the energy and the (zero) linear momentum are conserved to the tolerance's
+// order, and the end state matches the reference solution of the IVP test set (Mazzia & Magherini,
+// "Test Set for IVP Solvers", problem PLEI, computed at very tight tolerance).
+TEST(Dop853, PleiadesConservesEnergyAndMatchesTheReferenceSolution) {
+  ves::test::Pleiades problem;
+  auto energy = [](const std::vector<double>& y) {
+    double e = 0.0;
+    for (int i = 0; i < 7; ++i) {
+      e += 0.5 * (i + 1) * (y[14 + i] * y[14 + i] + y[21 + i] * y[21 + i]);
+      for (int j = i + 1; j < 7; ++j)
+        e -= (i + 1) * (j + 1) / std::hypot(y[j] - y[i], y[7 + j] - y[7 + i]);
+    }
+    return e;
+  };
+  ves::Dop853Options options;
+  options.rtol = 1e-10;
+  options.atol = 1e-10;
+  ves::Dop853 integrator(options);
+  std::vector<double> y = ves::test::pleiades_y0();
+  const double e0 = energy(y);
+  double t = 0.0;
+  integrator.advance_to(problem, t, y.data(), ves::test::kPleiadesEnd);
+  EXPECT_NEAR(energy(y), e0, 1e-7 * std::fabs(e0));
+  double px = 0.0, py = 0.0;
+  for (int i = 0; i < 7; ++i) px += (i + 1) * y[14 + i], py += (i + 1) * y[21 + i];
+  EXPECT_NEAR(px, 0.0, 1e-8);
+  EXPECT_NEAR(py, 0.0, 1e-8);
+  const double reference[14] = {0.3706139143970502,  3.237284092057233,  -3.222559032418324,
+                                0.6597091455775310,  0.3425581707156584, 1.562172101400631,
+                                -0.7003092922212495, -3.943437585517392, -3.271380973972550,
+                                5.225081843456543,   -2.590612434977470, 1.198213693392275,
+                                -0.2429682344935824, 1.091449240428980};
+  for (int i = 0; i < 14; ++i) EXPECT_NEAR(y[i], reference[i], 1e-6) << "component " << i;
+  EXPECT_GT(integrator.counters().n_steps, 100);  // a hard problem: close encounters
+}

@@ -52,6 +52,39 @@ inline std::vector<double> arenstorf_y0() {
   return {0.994, 0.0, 0.0, -2.00158510637908252240537862224};
 }
 
+// Pleiades problem (HNW I sec. II.10, problem PLEI): seven stars in the plane with masses
+// m_i = i attracting each other, x_i'' = sum_{j != i} m_j (x_j - x_i) / r_ij^3, t in [0, 3].
+// y = (x_1..x_7, y_1..y_7, x_1'..x_7', y_1'..y_7'); 28 equations.
+class Pleiades final : public OdeSystem {
+ public:
+  std::size_t dimension() const override { return 28; }
+  void derivative(double /*t*/, const double* y, double* f) override {
+    const double* px = y;
+    const double* py = y + 7;
+    for (int i = 0; i < 14; ++i) f[i] = y[14 + i];
+    for (int i = 0; i < 7; ++i) {
+      double ax = 0.0, ay = 0.0;
+      for (int j = 0; j < 7; ++j) {
+        if (j == i) continue;
+        const double dx = px[j] - px[i], dy = py[j] - py[i];
+        const double r2 = dx * dx + dy * dy;
+        const double r3 = r2 * std::sqrt(r2);
+        ax += (j + 1) * dx / r3;
+        ay += (j + 1) * dy / r3;
+      }
+      f[14 + i] = ax;
+      f[21 + i] = ay;
+    }
+  }
+};
+constexpr double kPleiadesEnd = 3.0;
+inline std::vector<double> pleiades_y0() {
+  return {3.0, 3.0,  -1.0, -3.0,  2.0, -2.0, 2.0,   // x
+          3.0, -3.0, 2.0,  0.0,   0.0, -4.0, 4.0,   // y
+          0.0, 0.0,  0.0,  0.0,   0.0, 1.75, -1.5,  // x'
+          0.0, 0.0,  0.0,  -1.25, 1.0, 0.0,  0.0};  // y'
+}
+
 // A smooth non-linear system with a known solution:
 // y1' = y1 cos t          -> y1 = exp(sin t)
 // y2' = -2 t y2^2         -> y2 = 1 / (1 + t^2)
