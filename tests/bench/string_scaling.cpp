@@ -103,7 +103,12 @@ int main(int argc, char** argv) {
       std::fputs(kUsage, stdout);
       return 0;
     }
-    if (i + 1 >= argc) usage_error("option '" + a + "' needs a value (or is unknown)");
+    const bool known =
+        a == "--np" || a == "--nw" || a == "--threads" || a == "--environment" || a == "--min-wall";
+    if (!known)
+      usage_error("unknown option '" + a + "' (options: --np --nw --threads --environment " +
+                  "--min-wall --help)");
+    if (i + 1 >= argc) usage_error("option '" + a + "' needs a value");
     const char* v = argv[++i];
     if (a == "--np") {
       nps = parse_list("--np", v, 2);
@@ -115,14 +120,11 @@ int main(int argc, char** argv) {
       if (std::strcmp(v, "0") != 0 && std::strcmp(v, "1") != 0)
         usage_error(std::string("--environment: '") + v + "' must be 0 or 1");
       environment = v[0] == '1';
-    } else if (a == "--min-wall") {
+    } else {  // --min-wall
       char* end = nullptr;
       min_wall_s = std::strtod(v, &end);
       if (*end != '\0' || !(min_wall_s > 0.0) || min_wall_s > 3600.0)
         usage_error(std::string("--min-wall: '") + v + "' must be a time in (0, 3600] s");
-    } else {
-      usage_error("unknown option '" + a + "' (options: --np --nw --threads --environment " +
-                  "--min-wall --help)");
     }
   }
   std::printf("string engine, explicit scheme, environment %s, Table 1 rig otherwise\n\n",

@@ -261,8 +261,10 @@ class StringRig {
 
   // ---- string_rig_step.cpp ----
   void sync_slaved_nodes();
+  void sync_string_ends(int s);
   void compute_point_masses(const double* lengths, double* out) const;
-  void advance_reels(double dt);
+  void advance_reel(int s, double dt);
+  void step_point_masses();
   void kick_strings(int s, double h, const double* l_from, const double* l_to);
   void drift_string(int s, double dt);
   void forces_string(int s);

@@ -68,6 +68,34 @@ __attribute__((target_clones("avx2", "default"))) void segment_and_node_forces(
 
 }  // namespace
 
+namespace {
+
+// Half kick of the free points k0 .. k1-1 without reeling: v += (h / m) f (velocity Verlet).
+__attribute__((target_clones("avx2", "default"))) void half_kick(
+    int k0, int k1, double h, const double* __restrict m, const double* __restrict fx,
+    const double* __restrict fy, const double* __restrict fz, double* __restrict vx,
+    double* __restrict vy, double* __restrict vz) {
+  for (int k = k0; k < k1; ++k) {
+    const double hm = h / m[k];
+    vx[k] += hm * fx[k];
+    vy[k] += hm * fy[k];
+    vz[k] += hm * fz[k];
+  }
+}
+
+// Drift of the free points k0 .. k1-1: r += dt v.
+__attribute__((target_clones("avx2", "default"))) void drift(
+    int k0, int k1, double dt, const double* __restrict vx, const double* __restrict vy,
+    const double* __restrict vz, double* __restrict x, double* __restrict y, double* __restrict z) {
+  for (int k = k0; k < k1; ++k) {
+    x[k] += dt * vx[k];
+    y[k] += dt * vy[k];
+    z[k] += dt * vz[k];
+  }
+}
+
+}  // namespace
+
 void StringRig::compute_point_masses(const double* lengths, double* out) const {
   const size_t n_pts = state_.point_base_mass_kg.size();
   for (size_t p = 0; p < n_pts; ++p) out[p] = state_.point_base_mass_kg[p];
@@ -83,19 +111,22 @@ void StringRig::compute_point_masses(const double* lengths, double* out) const {
   }
 }
 
-void StringRig::sync_slaved_nodes() {
+// Copies the positions and velocities of the points holding string s's ends onto its end nodes.
+void StringRig::sync_string_ends(int s) {
   StringRigState& st = state_;
-  for (size_t s = 0; s < strings_.size(); ++s) {
-    const StringInfo& si = strings_[s];
-    auto copy = [&](size_t i, int p) {
-      const Vec3& r = st.point_r[size_t(p)];
-      const Vec3& v = st.point_v[size_t(p)];
-      st.x[i] = r.x(), st.y[i] = r.y(), st.z[i] = r.z();
-      st.vx[i] = v.x(), st.vy[i] = v.y(), st.vz[i] = v.z();
-    };
-    if (st.root_attached[s]) copy(size_t(si.first_node), si.root_point);
-    copy(size_t(si.first_node + si.n_nodes - 1), si.tip_point);
-  }
+  const StringInfo& si = strings_[size_t(s)];
+  auto copy = [&](size_t i, int p) {
+    const Vec3& r = st.point_r[size_t(p)];
+    const Vec3& v = st.point_v[size_t(p)];
+    st.x[i] = r.x(), st.y[i] = r.y(), st.z[i] = r.z();
+    st.vx[i] = v.x(), st.vy[i] = v.y(), st.vz[i] = v.z();
+  };
+  if (st.root_attached[size_t(s)]) copy(size_t(si.first_node), si.root_point);
+  copy(size_t(si.first_node + si.n_nodes - 1), si.tip_point);
+}
+
+void StringRig::sync_slaved_nodes() {
+  for (int s = 0; s < string_count(); ++s) sync_string_ends(s);
 }
 
 void StringRig::set_wind(const WindSample& w) {
@@ -118,25 +149,34 @@ double StringRig::spinup_omega_dot(double t) const {
   return spin_rate_target_ / T * 30.0 * x * x * (1.0 - x) * (1.0 - x);
 }
 
-// Moves every reel over the two half steps of [t, t + dt] (exactly) and records the deployed
-// lengths and point masses at t, t + dt/2 and t + dt.
-void StringRig::advance_reels(double dt) {
+// Moves string s's reel over the two half steps of [t, t + dt] (exactly) and records its
+// deployed lengths at t, t + dt/2 and t + dt. Strings have a reel each: independent per string.
+void StringRig::advance_reel(int s, double dt) {
   StringRigState& st = state_;
   const double h = 0.5 * dt;
-  for (size_t s = 0; s < strings_.size(); ++s) {
-    len_prev_[s] = st.length_m[s];
-    Reel& reel = st.reels[size_t(strings_[s].reel)];
-    if (!st.root_attached[s] || reel.state().status == ReelStatus::kDetached) {
-      len_half_[s] = len_next_[s] = st.length_m[s];
-      continue;
-    }
-    reel.advance(st.time_s, h);
-    len_half_[s] = reel.state().outlet_m;
-    reel.advance(st.time_s + h, h);
-    len_next_[s] = reel.state().outlet_m;
-    st.length_m[s] = len_next_[s];
+  len_prev_[size_t(s)] = st.length_m[size_t(s)];
+  Reel& reel = st.reels[size_t(strings_[size_t(s)].reel)];
+  if (!st.root_attached[size_t(s)] || reel.state().status == ReelStatus::kDetached) {
+    len_half_[size_t(s)] = len_next_[size_t(s)] = st.length_m[size_t(s)];
+    return;
   }
+  reel.advance(st.time_s, h);
+  len_half_[size_t(s)] = reel.state().outlet_m;
+  reel.advance(st.time_s + h, h);
+  len_next_[size_t(s)] = reel.state().outlet_m;
+  st.length_m[size_t(s)] = len_next_[size_t(s)];
+}
+
+// Point masses at the three lengths of the step (after advance_reel of every string).
+void StringRig::step_point_masses() {
   compute_point_masses(len_prev_.data(), pm_prev_.data());
+  // Without reeling the three length sets are equal, and so (bitwise) are their point masses.
+  if (std::equal(len_prev_.begin(), len_prev_.end(), len_half_.begin()) &&
+      std::equal(len_prev_.begin(), len_prev_.end(), len_next_.begin())) {
+    pm_half_ = pm_prev_;
+    pm_next_ = pm_prev_;
+    return;
+  }
   compute_point_masses(len_half_.data(), pm_half_.data());
   compute_point_masses(len_next_.data(), pm_next_.data());
 }
@@ -158,13 +198,7 @@ void StringRig::kick_strings(int s, double h, const double* l_from, const double
   EndSlots& slot = slots_[size_t(s)];
   const double lf = l_from[s], lt = l_to[s];
   if (lf == lt) {
-    // No reeling: plain velocity-Verlet half kick.
-    for (int k = k0; k < k1; ++k) {
-      const double hm = h / m[k];
-      vx[k] += hm * fx[k];
-      vy[k] += hm * fy[k];
-      vz[k] += hm * fz[k];
-    }
+    half_kick(k0, k1, h, m, fx, fy, fz, vx, vy, vz);  // no reeling: plain velocity Verlet
     slot.root_flux.setZero();
     slot.tip_flux.setZero();
     return;
@@ -229,11 +263,7 @@ void StringRig::drift_string(int s, double dt) {
   if (reeling)
     for (int k = 0; k < n; ++k) ox[k] = x[k], oy[k] = y[k], oz[k] = z[k];
   const int k0 = st.root_attached[size_t(s)] ? 1 : 0;
-  for (int k = k0; k < n - 1; ++k) {
-    x[k] += dt * vx[k];
-    y[k] += dt * vy[k];
-    z[k] += dt * vz[k];
-  }
+  drift(k0, n - 1, dt, vx, vy, vz, x, y, z);
   auto hold = [&](int k, int p) {
     const Vec3& r = st.point_r[size_t(p)];
     const Vec3& v = st.point_v[size_t(p)];
@@ -292,9 +322,11 @@ void StringRig::forces_string(int s) {
   segment_and_node_forces(n, x, y, z, vx, vy, vz, rest_factor, pot, ds, EA, cd, K, esail_v1_, vwx,
                           vwy, vwz, tension, gx, gy, gz, ex, ey, ez, fx, fy, fz);
   tension[n - 1] = 0.0;
-  Vec3 thrust = Vec3::Zero();
+  // E-sail thrust of the string: the segment sum in segment order, one accumulator per axis.
+  double tx = 0.0, ty = 0.0, tz = 0.0;
   if (K > 0.0)
-    for (int j = 0; j + 1 < n; ++j) thrust += 2.0 * Vec3(ex[j], ey[j], ez[j]);
+    for (int j = 0; j + 1 < n; ++j) tx += 2.0 * ex[j], ty += 2.0 * ey[j], tz += 2.0 * ez[j];
+  Vec3 thrust(tx, ty, tz);
   // Additional +z force per rest length (set_additional_force).
   if (st.additional_force_N_per_m != 0.0) {
     const double fz_half = 0.5 * st.additional_force_N_per_m * ds;
@@ -475,12 +507,15 @@ void StringRig::finish_step(double dt) {
 void StringRig::run_steps(long n_steps, double dt) {
   const int n_str = static_cast<int>(strings_.size());
   const double h = 0.5 * dt;
-  // The serial parts of one step (cheap: points, reels, bookkeeping).
-  auto begin_step = [&] {
-    advance_reels(dt);
-    sync_slaved_nodes();
+  // Per string, first half of the step: its reel, its end nodes onto their points, half kick.
+  auto string_first_half = [&](int s) {
+    advance_reel(s, dt);
+    sync_string_ends(s);
+    kick_strings(s, h, len_prev_.data(), len_half_.data());
   };
+  // The serial parts of one step (points, bookkeeping, environment updates).
   auto middle_of_step = [&] {
+    step_point_masses();
     points_kick(h, pm_prev_.data(), pm_half_.data());
     for (size_t p = 0; p < state_.point_r.size(); ++p) state_.point_r[p] += dt * state_.point_v[p];
     set_wind(wind_->sample(state_.time_s + dt));
@@ -489,46 +524,39 @@ void StringRig::run_steps(long n_steps, double dt) {
     thrust_prev_ = state_.thrust_N;
     external_prev_ = state_.external_N;
   };
-  auto end_step = [&] {
-    points_forces();
-    points_kick(h, pm_half_.data(), pm_next_.data());
-    finish_step(dt);
-  };
   auto string_second_half = [&](int s) {
     drift_string(s, dt);
     forces_string(s);
     kick_strings(s, h, len_half_.data(), len_next_.data());
   };
+  auto end_step = [&] {
+    points_forces();
+    points_kick(h, pm_half_.data(), pm_next_.data());
+    finish_step(dt);
+  };
   if (static_cast<long>(state_.x.size()) < params_.omp_min_nodes) {
     // Small rigs: no OpenMP constructs at all (their barriers would cost more than the work).
     for (long step = 0; step < n_steps; ++step) {
-      begin_step();
-      for (int s = 0; s < n_str; ++s) kick_strings(s, h, len_prev_.data(), len_half_.data());
+      for (int s = 0; s < n_str; ++s) string_first_half(s);
       middle_of_step();
       for (int s = 0; s < n_str; ++s) string_second_half(s);
       end_step();
     }
   } else {
     // One parallel region for all steps; strings are distributed statically over the threads
-    // and every sum over strings is done serially in string order, so results do not depend on
-    // the thread count.
+    // (contiguous blocks of tethers) and every sum over strings is done serially in string
+    // order, so results do not depend on the thread count. Four barriers per step: the serial
+    // parts need every string's first (second) half done, and the strings need them.
 #pragma omp parallel
-    {
-#pragma omp single
-      begin_step();
-      for (long step = 0; step < n_steps; ++step) {
+    for (long step = 0; step < n_steps; ++step) {
 #pragma omp for schedule(static)
-        for (int s = 0; s < n_str; ++s) kick_strings(s, h, len_prev_.data(), len_half_.data());
+      for (int s = 0; s < n_str; ++s) string_first_half(s);
 #pragma omp single
-        middle_of_step();
+      middle_of_step();
 #pragma omp for schedule(static)
-        for (int s = 0; s < n_str; ++s) string_second_half(s);
+      for (int s = 0; s < n_str; ++s) string_second_half(s);
 #pragma omp single
-        {
-          end_step();
-          if (step + 1 < n_steps) begin_step();  // three barriers per step
-        }
-      }
+      end_step();
     }
   }
   sync_slaved_nodes();
