@@ -259,6 +259,25 @@ TEST(StringRig, BitwiseIdenticalForOneAndTwoThreads) {
   EXPECT_EQ(a.state().vz, b.state().vz);
 }
 
+// The serial path (rigs below omp_min_nodes: no OpenMP constructs) and the parallel region
+// (per-string reels, kicks, drifts and forces on the threads) run the same operations per string:
+// bitwise the same results, with reeling, aux/extra tethers, thrusters and a cut.
+TEST(StringRig, SerialPathAndParallelRegionAreBitwiseIdentical) {
+  const int saved = omp_get_max_threads();
+  StringRigParams p = busy_rig();
+  p.omp_min_nodes = 1L << 40;  // never use the threads
+  StringRig serial(p);
+  exercise(serial);
+  p.omp_min_nodes = 0;
+  omp_set_num_threads(2);
+  StringRig parallel(p);
+  exercise(parallel);
+  omp_set_num_threads(saved);
+  EXPECT_EQ(state_hash(serial), state_hash(parallel));
+  EXPECT_EQ(serial.state().x, parallel.state().x);
+  EXPECT_EQ(serial.state().vy, parallel.state().vy);
+}
+
 TEST(StringRig, CopiedAndRestoredStatesContinueBitwiseIdentically) {
   StringRig a(busy_rig());
   a.set_reel_speed(0, 0.1, 3.0);
