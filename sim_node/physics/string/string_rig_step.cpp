@@ -66,10 +66,6 @@ __attribute__((target_clones("avx2", "default"))) void segment_and_node_forces(
          fz[n - 1] = -gz[n - 2] + ez[n - 2];
 }
 
-}  // namespace
-
-namespace {
-
 // Half kick of the free points k0 .. k1-1 without reeling: v += (h / m) f (velocity Verlet).
 __attribute__((target_clones("avx2", "default"))) void half_kick(
     int k0, int k1, double h, const double* __restrict m, const double* __restrict fx,
