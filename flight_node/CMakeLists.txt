@@ -3,7 +3,8 @@
 
 # The C API and the runner (no DDS): also linked into sim_node for in-process (free) runs.
 add_library(ves_flight_api STATIC src/flight_api.cpp src/flight_runner.cpp
-                                  src/flight_state_envelope.cpp src/algorithm_registry.cpp)
+                                  src/flight_state_envelope.cpp src/algorithm_registry.cpp
+                                  src/algorithm_parameters.cpp)
 set_target_properties(ves_flight_api PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(ves_flight_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                                  ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -16,7 +17,7 @@ ves_target_warnings(ves_flight_api)
 #                           (and its state hook to ves_builtin_<name>_state_size/_save/_restore)
 # -ffp-contract=off as for C++: built-in, plugin and sim_node copies give bitwise equal results.
 set(VES_FLIGHT_C_FLAGS -std=c99 -Wall -Wextra -pedantic -Werror -ffp-contract=off)
-set(VES_BUILTIN_ALGORITHMS constant_voltage spin_control)
+set(VES_BUILTIN_ALGORITHMS constant_voltage spin_control reference)
 set(builtin_objects)
 foreach(algo ${VES_BUILTIN_ALGORITHMS})
   set(src ${CMAKE_CURRENT_SOURCE_DIR}/algorithms/${algo}.c)
@@ -41,7 +42,7 @@ target_link_libraries(ves_flight_api PUBLIC m)
 # The program's command line (a library of its own so tests/flight_node can parse with it).
 add_library(ves_flight_node_options STATIC src/flight_node_options.cpp)
 target_include_directories(ves_flight_node_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(ves_flight_node_options PUBLIC ves_dds)
+target_link_libraries(ves_flight_node_options PUBLIC ves_dds ves_flight_api)
 ves_target_warnings(ves_flight_node_options)
 
 # The program. ENABLE_EXPORTS: a dlopen'ed algorithm resolves the C API from the executable.

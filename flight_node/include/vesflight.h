@@ -227,6 +227,12 @@ int ves_get_reel_mode(int w);
 int ves_have_auxtethers(void);
 int ves_have_extratethers(void);
 
+/* The algorithm parameter `name` the user gave (flight_node --param NAME=VALUE, sim_node
+ * algorithm_param = NAME=VALUE) into *value: VES_OK, or VES_EUNAVAIL if it was not given
+ * (*value unchanged), VES_EINVAL if name or value is NULL. Parameters do not change during a
+ * run. */
+int ves_get_parameter(const char* name, double* value);
+
 #ifdef __cplusplus
 }
 #endif

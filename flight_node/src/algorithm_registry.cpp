@@ -19,6 +19,11 @@ void ves_builtin_spin_control_step(void);
 std::size_t ves_builtin_spin_control_state_size(void);
 int ves_builtin_spin_control_state_save(void* buf, std::size_t size);
 int ves_builtin_spin_control_state_restore(const void* buf, std::size_t size);
+void ves_builtin_reference_init(void);
+void ves_builtin_reference_step(void);
+std::size_t ves_builtin_reference_state_size(void);
+int ves_builtin_reference_state_save(void* buf, std::size_t size);
+int ves_builtin_reference_state_restore(const void* buf, std::size_t size);
 }
 
 namespace ves::flight {
@@ -33,6 +38,9 @@ std::vector<Algorithm> builtins() {
       {"spin_control", &ves_builtin_spin_control_init, &ves_builtin_spin_control_step,
        &ves_builtin_spin_control_state_size, &ves_builtin_spin_control_state_save,
        &ves_builtin_spin_control_state_restore},
+      {"reference", &ves_builtin_reference_init, &ves_builtin_reference_step,
+       &ves_builtin_reference_state_size, &ves_builtin_reference_state_save,
+       &ves_builtin_reference_state_restore},
   };
 }
 

@@ -333,4 +333,13 @@ int ves_have_extratethers(void) {
   return t_context != nullptr && t_context->limits->extratethers ? 1 : 0;
 }
 
+int ves_get_parameter(const char* name, double* value) {
+  if (name == nullptr || value == nullptr) return VES_EINVAL;
+  if (t_context == nullptr || t_context->parameters == nullptr) return VES_EUNAVAIL;
+  const auto it = t_context->parameters->find(name);
+  if (it == t_context->parameters->end()) return VES_EUNAVAIL;
+  *value = it->second;
+  return VES_OK;
+}
+
 }  // extern "C"

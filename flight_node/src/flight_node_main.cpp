@@ -50,7 +50,9 @@ static void ves_on_stop_signal(int) {
 class FlightNode {
  public:
   FlightNode(const Options& options, ves::flight::Algorithm algorithm)
-      : options_(options), bridge_(options.dds), runner_(std::move(algorithm)) {}
+      : options_(options), bridge_(options.dds), runner_(std::move(algorithm)) {
+    runner_.set_parameters(options.parameters);
+  }
 
   std::atomic<bool>& stop_flag() { return bridge_.request_stop_flag(); }
 

@@ -27,6 +27,8 @@ std::string flight_node_usage() {
          "  --algorithm NAME|PATH  built-in algorithm name, or a shared library exporting\n"
          "                         flight_step() (and optionally flight_init()) [spin_control]\n"
          "  --list-algorithms      print the built-in algorithms and exit\n"
+         "  --param NAME=VALUE     a number the algorithm reads with ves_get_parameter()\n"
+         "                         (repeatable, or comma-separated)\n"
          "  --pacing lockstep|realtime  answer every Sensors tick (deterministic) or run on the\n"
          "                         node's own clock from the newest sensors [lockstep]\n"
          "  --speed X              realtime: simulated seconds per wall second [1]\n" +
@@ -43,6 +45,7 @@ std::string flight_node_usage() {
 FlightNodeOptions parse_flight_node_options(const std::vector<std::string>& args) {
   FlightNodeOptions o;
   o.dds.node_name = "flight_node";
+  std::vector<std::string> parameters;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> std::string {
@@ -60,6 +63,8 @@ FlightNodeOptions parse_flight_node_options(const std::vector<std::string>& args
       o.list_algorithms = true;
     } else if (a == "--algorithm") {
       o.algorithm = value();
+    } else if (a == "--param") {
+      parameters.push_back(value());
     } else if (a == "--pacing") {
       const std::string p = value();
       if (p != "lockstep" && p != "realtime")
@@ -80,6 +85,11 @@ FlightNodeOptions parse_flight_node_options(const std::vector<std::string>& args
     } else {
       throw std::invalid_argument("unknown option '" + a + "' (see --help)");
     }
+  }
+  try {
+    o.parameters = parse_algorithm_parameters(parameters);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("option --param: ") + e.what());
   }
   return o;
 }

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithm_parameters.hpp"
 #include "dds_node.hpp"
 
 namespace ves::flight {
@@ -14,6 +15,7 @@ struct FlightNodeOptions {
   bool list_algorithms = false;  // --list-algorithms: print the built-in names and exit
   dds::DdsConfig dds;            // --domain_id, --partition, --dds_profile, --qos_file
   std::string algorithm = "spin_control";
+  AlgorithmParameters parameters;  // --param NAME=VALUE (repeatable)
   bool realtime = false;
   double speed = 1.0;            // realtime: sim seconds per wall second
   bool exit_on_sim_lost = true;  // else wait for a new sim

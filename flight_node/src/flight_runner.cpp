@@ -98,7 +98,7 @@ const ActuatorsData& FlightRunner::step(const SensorsData& sensors) {
   actuators_.has_state_hook = has_state_hook();
   actuators_.flight_state.clear();
   {
-    ApiContext context{&sensors, &limits_, &actuators_};
+    ApiContext context{&sensors, &limits_, &actuators_, &parameters_};
     ContextScope scope(&context);
     if (!initialised_) {
       initialised_ = true;

@@ -7,8 +7,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "algorithm_parameters.hpp"
 #include "messages.hpp"
 
 namespace ves::flight {
@@ -40,6 +42,9 @@ class FlightRunner {
   // Forgets the limits (a new sim run brings its own; step() throws until set_limits()).
   void clear_limits() { has_limits_ = false; }
   const HardwareLimitsData& limits() const { return limits_; }
+
+  // The parameters ves_get_parameter() returns (none by default).
+  void set_parameters(AlgorithmParameters parameters) { parameters_ = std::move(parameters); }
 
   // One tick: on the first call after construction or reset(), flight_init() runs first, then
   // flight_step(). Returns the Actuators for sensors.tick (valid until the next call), with
@@ -76,6 +81,7 @@ class FlightRunner {
   bool has_limits_ = false;
   bool initialised_ = false;
   ActuatorsData actuators_;
+  AlgorithmParameters parameters_;
 };
 
 // The API context the C functions read and append to (internal; flight_api.cpp).
@@ -83,6 +89,7 @@ struct ApiContext {
   const SensorsData* sensors = nullptr;
   const HardwareLimitsData* limits = nullptr;
   ActuatorsData* actuators = nullptr;
+  const AlgorithmParameters* parameters = nullptr;
 };
 // Installs `context` for the calling thread (nullptr: none); returns the previous one.
 ApiContext* ves_set_api_context(ApiContext* context);

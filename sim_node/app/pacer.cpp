@@ -149,6 +149,11 @@ void Pacer::set_up_flight_and_dds() {
   if (free_pacing_ && o_.algorithm != "none" && sim_.has_flight_interface()) {
     local_algorithm_.emplace(flight::find_algorithm(o_.algorithm));
     local_algorithm_->set_limits(limits);
+    try {
+      local_algorithm_->set_parameters(flight::parse_algorithm_parameters({o_.algorithm_param}));
+    } catch (const std::invalid_argument& e) {
+      throw io::OptionError(std::string("option 'algorithm_param': ") + e.what());
+    }
     flight_has_hook_ = local_algorithm_->has_state_hook();
     std::cout << "sim_node: flight algorithm '" << o_.algorithm << "' in-process\n";
     if (resume_ && !resume_->flight_state.empty()) {

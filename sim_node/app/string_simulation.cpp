@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -18,6 +19,13 @@
 
 namespace ves::app {
 namespace {
+
+// The angle between a and b [deg]; NaN if either is zero.
+double angle_deg(const Vec3& a, const Vec3& b) {
+  const double na = a.norm(), nb = b.norm();
+  if (!(na > 0.0) || !(nb > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+  return std::atan2(a.cross(b).norm(), a.dot(b)) * (180.0 / 3.14159265358979323846);
+}
 
 // The environment's solar wind as the string engine's wind provider.
 class SolarWindProvider final : public WindProvider {
@@ -108,6 +116,11 @@ StringSimulation::StringSimulation(const io::SimOptions& options, bool write_out
         scalar("thrust_z", "N", "thrust z"),
         scalar("spin_period", "s", "duration of the last completed rig revolution"),
         scalar("spin_rate", "rad/s", "instantaneous spin rate of the rig"),
+        scalar("spin_axis_x", "1", "spin axis: unit angular momentum about the centre of mass x"),
+        scalar("spin_axis_y", "1", "spin axis y"),
+        scalar("spin_axis_z", "1", "spin axis z"),
+        scalar("sail_angle", "deg", "angle between the spin axis and the solar wind velocity"),
+        scalar("thrust_angle", "deg", "angle between the thrust and the solar wind velocity"),
         scalar("sw_density", "m-3", "solar wind proton density at the spacecraft"),
         scalar("sw_vx", "m/s", "solar wind velocity x"),
         scalar("sw_vy", "m/s", "solar wind velocity y"),
@@ -468,6 +481,10 @@ void StringSimulation::write_record() {
   w.set(w.column("spin_period"), ob.spin_period_s);
   w.set(w.column("spin_rate"), ob.spin_rate_rad_per_s);
   const SolarWindSample sw = wind_->sample(t);
+  const Vec3 spin_axis = rig_->angular_momentum_cm().normalized();
+  set3("spin_axis", spin_axis);
+  w.set(w.column("sail_angle"), angle_deg(spin_axis, sw.velocity_m_s));
+  w.set(w.column("thrust_angle"), angle_deg(ob.thrust_N, sw.velocity_m_s));
   w.set(w.column("sw_density"), sw.density_m3);
   w.set(w.column("sw_vx"), sw.velocity_m_s.x());
   w.set(w.column("sw_vy"), sw.velocity_m_s.y());

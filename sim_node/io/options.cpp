@@ -360,7 +360,7 @@ std::vector<OptionSpec> build_registry() {
                    run, "lockstep, realtime or free", one_of({"lockstep", "realtime", "free"})));
   r.push_back(make("algorithm", &S::algorithm, "none", "",
                    "Flight algorithm linked into sim_node for pacing=free: a built-in name "
-                   "(constant_voltage, spin_control) or a shared library path; none: no "
+                   "(constant_voltage, spin_control, reference) or a shared library path; none: no "
                    "algorithm (lockstep/realtime take it from flight_node)",
                    run, "not empty", non_empty()));
   r.push_back(make("flight_timeout", &S::flight_timeout, "10", "s",
@@ -421,6 +421,14 @@ std::vector<OptionSpec> build_registry() {
   r.push_back(make("threads", &S::threads, "0", "",
                    "OpenMP threads (0: the OpenMP default, OMP_NUM_THREADS or all cores)", run,
                    ">= 0", int_in_range(0, kIntMax)));
+
+  OptionSpec algorithm_param =
+      make("algorithm_param", &S::algorithm_param, "", "",
+           "Parameters NAME=VALUE of the in-process flight algorithm (pacing=free), read with "
+           "ves_get_parameter(); comma-separated or repeated (flight_node: --param)",
+           run);
+  algorithm_param.repeatable = true;
+  r.push_back(algorithm_param);
 
   OptionSpec key = make("key", &S::key, "", "",
                         "Scripted keys T:K (a time [s] and a character or key name such as Esc, "

@@ -96,6 +96,7 @@ struct SimOptions : StringRigParams {
   std::string dump;           // vesDumpState-format state file at the end (also after a signal)
   std::string blowup_dump;    // where the last good state goes after a blow-up
   std::string key;            // scripted keys "T:K[,T:K...]" (added to the event script)
+  std::string algorithm_param;  // "NAME=VALUE[,...]" for the in-process algorithm
 };
 
 // One registered option.

@@ -64,14 +64,16 @@ inline std::string read_file(const std::filesystem::path& p) {
   return out;
 }
 
-// Runs `sim` free to t_end_s, with `algorithm` ("" = none) in-process. `on_tick(sensors)` is
-// called at every tick with the sensors the algorithm saw.
+// Runs `sim` free to t_end_s, with `algorithm` ("" = none) in-process and the parameters of the
+// option algorithm_param. `on_tick(sensors)` is called at every tick with the sensors the
+// algorithm saw.
 inline void run_free(StringSimulation& sim, const std::string& algorithm, double t_end_s,
                      const std::function<void(const SensorsData&)>& on_tick = nullptr) {
   std::optional<flight::FlightRunner> runner;
   if (!algorithm.empty()) {
     runner.emplace(flight::find_algorithm(algorithm));
     runner->set_limits(sim.limits());
+    runner->set_parameters(flight::parse_algorithm_parameters({sim.options().algorithm_param}));
   }
   const double dt = sim.options().dt_flightalgo;
   for (std::uint64_t k = 0;; ++k) {

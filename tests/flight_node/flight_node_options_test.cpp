@@ -78,5 +78,17 @@ TEST(FlightNodeOptions, UsageDocumentsTheSimNodeSpellingAndTheAliases) {
   }
 }
 
+TEST(FlightNodeOptions, AlgorithmParameters) {
+  const FlightNodeOptions o = parse_flight_node_options(
+      {"--param", "sail_angle_deg=30", "--param", "spin_period_s=2400,gain=2"});
+  ASSERT_EQ(o.parameters.size(), 3u);
+  EXPECT_EQ(o.parameters.at("sail_angle_deg"), 30.0);
+  EXPECT_EQ(o.parameters.at("spin_period_s"), 2400.0);
+  EXPECT_TRUE(parse_flight_node_options({}).parameters.empty());
+  EXPECT_NE(error_of({"--param", "sail_angle_deg"})
+                .find("option --param: algorithm parameter 'sail_angle_deg': expected NAME=VALUE"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace ves::flight

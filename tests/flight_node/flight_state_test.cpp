@@ -463,3 +463,29 @@ TEST(FlightState, AFailingSaveIsAnError) {
 }
 
 }  // namespace
+
+// The reference algorithm (one struct of state) restores bitwise too: around the spin-sense
+// lock, the settling blocks (300 s = 60 ticks), the ramp and the attitude loops.
+TEST(FlightState, ReferenceRestoredRunIsBitwiseTheUninterruptedOne) {
+  SpinRig rig;
+  rig.cut_tether = 1;
+  rig.cut_tick = 650;
+  SpinRig other;
+  other.nw = 8;
+  other.dt_s = 2.0;
+  other.period_s = 1500.0;
+  other.axis_z = true;
+  const auto run =
+      check_restores("reference", rig.scenario(), 760, {0, 1, 2, 30, 61, 125, 200, 400, 640, 700},
+                     other.scenario(), 500);
+  // Not vacuous: the spin settled (tick 159) and the attitude loop set the potentiometers.
+  bool settled = false, attitude = false;
+  for (const auto& a : run)
+    for (const auto& c : a.commands) {
+      settled = settled || (c.kind == ves::CommandKind::kWriteMessage &&
+                            c.text.rfind("reference: spin settled", 0) == 0);
+      attitude = attitude || (settled && c.kind == ves::CommandKind::kResistance);
+    }
+  EXPECT_TRUE(settled);
+  EXPECT_TRUE(attitude);
+}
