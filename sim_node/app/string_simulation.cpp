@@ -323,7 +323,11 @@ int StringSimulation::apply(const ActuatorsData& a) {
     }
   }
   for (const CommandRecord& c : a.commands) {
+    const std::string previous_message = message_;
     const RigAnswer answer = apply_to_rig(*rig_, nw, message_, c);
+    // The algorithm's messages go to the events output too (each new text once).
+    if (c.kind == CommandKind::kWriteMessage && message_ != previous_message)
+      note_event("flight_message", message_, "flight algorithm");
     const int code = answer.code;
     clamped += code != VES_OK;
     const int kind_slot =

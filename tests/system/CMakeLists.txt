@@ -84,7 +84,7 @@ set_tests_properties(system_lockstep_sim_first system_lockstep_flight_first syst
 
 
 # sim_node + flight_node as real processes (sim_node_system.sh; one domain id per scenario,
-# 191..201).
+# 191..202).
 add_executable(scene_probe scene_probe.cpp)
 target_link_libraries(scene_probe PRIVATE ves_dds)
 ves_target_warnings(scene_probe)
@@ -99,7 +99,7 @@ add_dependencies(scene_probe ves_test_request_echo_algorithm)
 
 set(ves_sim_node_scenarios determinism flight_first sim_first flight_killed_continue
                            flight_killed_stop sim_killed sim_killed_wait cut_tether scene
-                           realtime udp_profile)
+                           realtime udp_profile reference_modes)
 set(ves_sim_node_domain 191)
 foreach(scenario ${ves_sim_node_scenarios})
   add_test(NAME system_sim_node_${scenario}

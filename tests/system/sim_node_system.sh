@@ -18,6 +18,10 @@
 #                    byte-identical): spin_control (the rig's response, the events file, the
 #                    algorithm leaves the cut tether alone) and REQUEST_ECHO_ALGORITHM
 #                    (request_echo_algorithm.c: what it saw of tether0_cut and the requests)
+#   reference_modes  the reference algorithm with algorithm parameters, its modes switched by an
+#                    event script and by scripted keys: lock-step over DDS (flight_node --param)
+#                    and free in-process (algorithm_param) give byte-identical CSV files, and the
+#                    algorithm's messages show each mode change
 #   udp_profile      both nodes on UDP only (the other-host setup of docs/cosimulation.md) from a
 #                    user's QoS file (--qos_file / --qos-file) whose profile exists nowhere else;
 #                    the lock-step run equals the free one
@@ -107,6 +111,31 @@ case "$scenario" in
     "$sim" "${rig[@]}" --tmax 10800 --pacing free --output "$work/none" >"$work/none.log" 2>&1
     cmp -s "$work/none.csv" "$work/free.csv" && fail "the algorithm had no effect on the run"
     echo "determinism: $records records identical (lock-step over DDS vs free in-process)"
+    ;;
+  reference_modes)
+    cat >"$work/modes.ves" <<'EOF'
+t=0 request turning +1
+t=2400 request inclined_thrust on
+t=3000 request damping on
+t=3600 request turning 0
+EOF
+    modes=(--eventfile "$work/modes.ves" --key 4200:Y --tmax 5400 --Nw 12 --L0init 20000)
+    "$sim" "${rig[@]}" "${modes[@]}" --pacing free --algorithm reference \
+      --algorithm_param spin_period_s=2500 --output "$work/free" >"$work/free.log" 2>&1 ||
+      fail "free run failed"
+    start_flight "$work/flight.log" --algorithm reference --param spin_period_s=2500
+    start_sim "$work/lockstep.log" "${modes[@]}" --output "$work/lockstep"
+    wait_exit "$sim_pid" 120 || fail "lock-step sim_node exited $?"
+    wait_exit "$flight_pid" 10 || fail "flight_node exited $?"
+    csv_ok "$work/free.csv"
+    cmp "$work/free.csv" "$work/lockstep.csv" || fail "lock-step CSV differs from the free run"
+    cmp "$work/free.events.csv" "$work/lockstep.events.csv" ||
+      fail "lock-step events differ from the free run"
+    for said in "turning +1" "inclined thrust on" "damping on" "holding the attitude" \
+                "turning -2"; do
+      grep -q "reference: .*$said" "$work/free.events.csv" || fail "no message '$said'"
+    done
+    echo "reference_modes: lock-step equals free, every mode change reported"
     ;;
   udp_profile)
     # The user's copy of the QoS file with the UDP profile renamed: only that file has it.
