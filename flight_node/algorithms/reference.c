@@ -79,8 +79,8 @@
 #define RF_MIN_TETHERS 3               /* fewer seen: no attitude estimate */
 #define RF_TURN_AMPLITUDE 0.5          /* modulation a while turning [-] */
 #define RF_HOLD_AMPLITUDE 0.3          /* largest a while holding [-] */
-#define RF_HOLD_FULL_ERROR_RAD (20.0 * RF_DEG) /* P gain: a = error / this [rad] */
-#define RF_HOLD_INTEGRAL_S 14400.0             /* integral time of the hold loop [s] */
+#define RF_HOLD_FULL_ERROR_RAD (40.0 * RF_DEG) /* P gain: a = error / this [rad] */
+#define RF_HOLD_INTEGRAL_S 43200.0             /* integral time of the hold loop [s] */
 #define RF_TURN_STOP_TOLERANCE_DEG 0.5         /* sail_angle_deg reached within this [deg] */
 #define RF_ARC_HALF_WIDTH_DEG 45.0             /* inclined thrust: half width of each arc [deg] */
 #define RF_OFF_FRACTION 0.05          /* inclined thrust: voltage fraction off the arcs [-] */
@@ -121,6 +121,8 @@ static struct {
   double offplane_prev[RF_MAX_TETHERS];
   double offvel_f[RF_MAX_TETHERS], offvel_f_rate[RF_MAX_TETHERS]; /* low-passed [1/s], [1/s^2] */
   double next_report_s;
+  double hold_full_error_rad; /* hold loop: a = error / this [rad] (parameter hold_full_error_deg) */
+  double hold_integral_s;     /* its integral time [s], 0: none (parameter hold_integral_s) */
   int lost_estimate; /* said that too few tethers are seen */
 } rf;
 
@@ -312,15 +314,18 @@ static double rf_steering(double t_s, double dt_s, double g[3]) {
     int i;
     rf_perp(rf.hold_axis, rf.axis, e);
     for (i = 0; i < 3; ++i) {
-      rf.hold_integral[i] += e[i] * dt_s;
-      u[i] = (e[i] + rf.hold_integral[i] / RF_HOLD_INTEGRAL_S) / RF_HOLD_FULL_ERROR_RAD;
+      if (rf.hold_integral_s > 0.0) rf.hold_integral[i] += e[i] * dt_s;
+      u[i] = (e[i] + (rf.hold_integral_s > 0.0 ? rf.hold_integral[i] / rf.hold_integral_s : 0.0)) /
+             rf.hold_full_error_rad;
     }
     /* The integral is kept in the spin plane and bounded (anti-windup). */
     rf_perp(rf.hold_integral, rf.axis, rf.hold_integral);
-    size = sqrt(rf_dot(rf.hold_integral, rf.hold_integral)) / RF_HOLD_INTEGRAL_S /
-           RF_HOLD_FULL_ERROR_RAD;
-    if (size > RF_HOLD_AMPLITUDE)
-      for (i = 0; i < 3; ++i) rf.hold_integral[i] *= RF_HOLD_AMPLITUDE / size;
+    if (rf.hold_integral_s > 0.0) {
+      size = sqrt(rf_dot(rf.hold_integral, rf.hold_integral)) / rf.hold_integral_s /
+             rf.hold_full_error_rad;
+      if (size > RF_HOLD_AMPLITUDE)
+        for (i = 0; i < 3; ++i) rf.hold_integral[i] *= RF_HOLD_AMPLITUDE / size;
+    }
     rf_perp(u, rf.axis, u);
     size = sqrt(rf_dot(u, u));
     if (!(size > 0.0)) return 0.0;
@@ -355,6 +360,14 @@ void flight_init(void) {
   }
   rf.sense = 1.0;
   rf.ramp_start_s = -1.0;
+  rf.hold_full_error_rad = RF_HOLD_FULL_ERROR_RAD;
+  rf.hold_integral_s = RF_HOLD_INTEGRAL_S;
+  {
+    double v;
+    if (ves_get_parameter("hold_full_error_deg", &v) == VES_OK && v > 0.0)
+      rf.hold_full_error_rad = v * RF_DEG;
+    if (ves_get_parameter("hold_integral_s", &v) == VES_OK && v >= 0.0) rf.hold_integral_s = v;
+  }
   set_gun_CV(&current_A, &rf.gun_voltage_V); /* 0 V until the rig spins */
   for (w = 0; w < rf.nw; ++w) {
     rf.resistance_Ohm[w] = RF_INITIAL_RESISTANCE_OHM;

@@ -139,3 +139,22 @@ TEST(ReferenceAlgorithm, InclinedThrustModeAmplifiesTheThrustAngle) {
 
 }  // namespace
 }  // namespace ves::app
+
+namespace ves::app {
+namespace {
+
+// Under sensor noise (0.5 % relative, 5 mrad on the camera) and a tether cut half-way through,
+// the turn goes on: the cut tether is left out of every estimate and command.
+TEST(ReferenceAlgorithm, TurnsOnUnderNoiseAndACutTether) {
+  constexpr double kEnd_s = 3.0 * 3600.0;
+  const Flight f = fly({"sensor_noise=0.005", "seed=7"},
+                       "t=0 request turning +1\nt=5400 cut_tether 5\n", kEnd_s, kEnd_s, "noisy_cut");
+  const double tilt_deg = angle_deg(f.axis_end, Vec3(1, 0, 0));
+  std::printf("noise and a cut: tilt %.2f deg in 3 h, toward +y %.4f\n", tilt_deg,
+              f.axis_end.y());
+  EXPECT_GT(tilt_deg, 10.0);
+  EXPECT_GT(f.axis_end.y(), 0.9 * std::sin(tilt_deg * kDeg));
+}
+
+}  // namespace
+}  // namespace ves::app
