@@ -121,9 +121,10 @@ static struct {
   double offplane_prev[RF_MAX_TETHERS];
   double offvel_f[RF_MAX_TETHERS], offvel_f_rate[RF_MAX_TETHERS]; /* low-passed [1/s], [1/s^2] */
   double next_report_s;
-  double hold_full_error_rad; /* hold loop: a = error / this [rad] (parameter hold_full_error_deg) */
-  double hold_integral_s;     /* its integral time [s], 0: none (parameter hold_integral_s) */
-  int lost_estimate; /* said that too few tethers are seen */
+  double
+      hold_full_error_rad; /* hold loop: a = error / this [rad] (parameter hold_full_error_deg) */
+  double hold_integral_s;  /* its integral time [s], 0: none (parameter hold_integral_s) */
+  int lost_estimate;       /* said that too few tethers are seen */
 } rf;
 
 #define RF_STATE_MAGIC 0x52454631u /* "REF1" */
@@ -199,14 +200,17 @@ static void rf_say(const char* what) {
   write_message(msg);
 }
 
-/* The mode in words, for the messages. */
+/* The mode in words, for the messages: the attitude mode and the requests in force. */
 static const char* rf_mode_text(void) {
   static const char* turning[] = {"turning -2 (spin axis toward -z)", "turning -1 (toward -y)",
                                   "holding the attitude", "turning +1 (toward +y)",
                                   "turning +2 (toward +z)"};
-  if (rf.turning_mode >= -2 && rf.turning_mode <= 2 && !rf.turn_done)
-    return turning[rf.turning_mode + 2];
-  return "holding the attitude";
+  static char text[128];
+  const int mode =
+      rf.turning_mode >= -2 && rf.turning_mode <= 2 && !rf.turn_done ? rf.turning_mode : 0;
+  snprintf(text, sizeof text, "%s%s%s", turning[mode + 2], rf.inclined ? ", inclined thrust" : "",
+           rf.damping ? ", damping" : "");
+  return text;
 }
 
 /* Tether w can be used this tick: its tip is seen and it is not cut. Fills u. */
