@@ -88,6 +88,13 @@ StringSimulation::StringSimulation(const io::SimOptions& options, bool write_out
                             options.eventfile != io::find_option("eventfile")->default_text),
       io::parse_key_option(options.key));
   script_.check_tether_indices(options.Nw);
+  fault_effects_ = std::make_unique<StringFaultEffects>(*rig_);
+  for (const io::Event& e : script_.events()) {
+    if (e.kind != io::EventKind::kFault) continue;
+    const std::string why = fault_effects_->check(e.fault);
+    if (!why.empty())
+      throw io::EventScriptError(e.file, e.line, "fault " + e.fault.command_text() + ": " + why);
+  }
 
   if (write_outputs) {
     const int nw = options.Nw;
@@ -187,6 +194,8 @@ void StringSimulation::save_checkpoint(io::StateFileWriter& w) {
   w.put_doubles("sim.thrust_history", history, {thrust_history_.size(), 3});
   w.put_string("sim.solar_wind", wind_->description());
   put_rig_state(w, rig_->state());
+  faults_.save_checkpoint(w);
+  fault_effects_->save_checkpoint(w);
 }
 
 void StringSimulation::restore_checkpoint(const io::StateFileReader& r) {
@@ -205,6 +214,9 @@ void StringSimulation::restore_checkpoint(const io::StateFileReader& r) {
   StringRigState state = rig_->state();
   get_rig_state(r, state);
   rig_->restore_state(state);
+  faults_.restore_checkpoint(r);
+  fault_effects_->restore_checkpoint(r);
+  fault_effects_->restore_active_faults(faults_.active());
   const std::vector<double> times = r.get_doubles("sim.output_times", {2});
   next_output_s_ = times[0];
   last_record_s_ = times[1];
@@ -261,8 +273,10 @@ SensorsData StringSimulation::sensors(std::uint64_t tick) {
     t.root_tension_N = noisy(rig_->get_tension(w), options_.sensor_noise);
     t.potdrop_V = noisy(rig_->get_potdrop(w), options_.sensor_noise);
     t.reel_mode = rig_->get_reel_mode(w);
-    t.outlet_length_m = rig_->get_tether_outlet_length(w);
-    t.remaining_length_m = rig_->get_tether_remaining_length(w);
+    // The reel encoder's reading: the truth plus the slip of reel_slip faults.
+    const double slip_m = fault_effects_->reel_slip_m(w, s.time_s, faults_.active());
+    t.outlet_length_m = rig_->get_tether_outlet_length(w) + slip_m;
+    t.remaining_length_m = rig_->get_tether_remaining_length(w) - slip_m;
     t.reel_command_timeremain_s = rig_->get_reel_command_timeremain(w);
     if (options_.extratethers) {
       t.extra_outlet_length_m = rig_->get_extratether_outlet_length(w);
@@ -423,6 +437,11 @@ void StringSimulation::apply_command_event(const io::Event& e) {
 
 bool StringSimulation::handle_due_events(double t_s) {
   bool go_on = true;
+  // Faults whose duration is over clear first, then the script's events of this tick.
+  if (faults_.next_clear_s() <= t_s) {
+    write_pending_record();
+    faults_.clear_due(rig_->get_time(), *fault_effects_, events_);
+  }
   const io::EventScript::Range due = script_.pop_due(t_s);
   if (!due.empty()) write_pending_record();
   for (const io::Event& e : due) {
@@ -440,6 +459,9 @@ bool StringSimulation::handle_due_events(double t_s) {
                      e.where());
         break;
       }
+      case io::EventKind::kFault:
+        faults_.start(e.fault, rig_->get_time(), e.where(), *fault_effects_, events_);
+        break;
       case io::EventKind::kStop:
         go_on = false;
         break;

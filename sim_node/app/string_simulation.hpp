@@ -17,6 +17,7 @@
 
 #include "environment/solar_wind.hpp"
 #include "event_log.hpp"
+#include "fault_schedule.hpp"
 #include "flight_commands.hpp"
 #include "io/event_script.hpp"
 #include "io/key_bindings.hpp"
@@ -25,6 +26,7 @@
 #include "messages.hpp"
 #include "physics/string/string_rig.hpp"
 #include "sim_engine.hpp"
+#include "string_fault_effects.hpp"
 
 namespace ves::app {
 
@@ -77,6 +79,8 @@ class StringSimulation final : public SimEngine {
                   const std::string& source) override;
   // OUTPUT.events.csv ("" without outputs): one line per event, flushed as it happens.
   const std::string& events_path() const { return events_.path(); }
+  // The faults active now (docs/faults.md).
+  const FaultSchedule& faults() const { return faults_; }
 
   // Advances the rig to t_end [s], writing output records at every multiple of dt_output. A
   // record due exactly at t_end is left pending: write_pending_record() writes it (the pacing
@@ -110,6 +114,8 @@ class StringSimulation final : public SimEngine {
   io::UserRequestState requests_;
   std::unique_ptr<io::TimeSeriesWriter> writer_;
   EventLog events_;  // OUTPUT.events.csv
+  FaultSchedule faults_;
+  std::unique_ptr<StringFaultEffects> fault_effects_;  // on rig_
   double next_output_s_ = 0.0;
   double last_record_s_ = -1.0;
   // Gun and potentiometer settings (applied to the electric model).

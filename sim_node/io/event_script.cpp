@@ -30,6 +30,7 @@ enum class ArgShape {
   kTurningMode,       // request turning -2..+2
   kNumbers,           // N finite numbers
   kTetherAndNumbers,  // tether index W, then N finite numbers
+  kFault,             // KIND ARGS... [for DUR], checked against io/fault_catalogue
 };
 
 struct EventSpec {
@@ -70,6 +71,7 @@ const EventSpec kSpecs[] = {
      "W FX[N] FY[N] FZ[N]", "set_thrust_vector"},
     {EventKind::kAdditionalForce, "additional_force", ArgShape::kNumbers, 1, "DFDS[N/m]",
      "set_additional_force"},
+    {EventKind::kFault, "fault", ArgShape::kFault, 0, "KIND ARGS... [for DURATION]", ""},
     {EventKind::kStop, "stop", ArgShape::kNone, 0, "", ""},
 };
 
@@ -260,6 +262,10 @@ struct LineParser {
   // Reads the arguments tokens[first..] of `spec` into `event`.
   static void parse_arguments(const EventSpec& spec, const std::vector<Token>& tokens,
                               std::size_t first, Event& event) {
+    if (spec.shape == ArgShape::kFault) {
+      parse_fault_arguments(tokens, first, event);
+      return;
+    }
     const std::size_t given = tokens.size() - first;
     std::size_t expected = 1;
     switch (spec.shape) {
@@ -287,6 +293,7 @@ struct LineParser {
     const std::string name = spec.name;
     switch (spec.shape) {
       case ArgShape::kNone:
+      case ArgShape::kFault:  // parse_fault_arguments
         break;
       case ArgShape::kKeyChar: {
         const Token& t = tokens[first];
@@ -345,6 +352,27 @@ struct LineParser {
         }
         break;
     }
+  }
+
+  // fault KIND ARGS... [for DUR]: the catalogue checks KIND and ARGS, DUR is a time > 0.
+  static void parse_fault_arguments(const std::vector<Token>& tokens, std::size_t first,
+                                    Event& event) {
+    std::vector<std::string> words;
+    for (std::size_t k = first; k < tokens.size(); ++k) words.push_back(tokens[k].text);
+    double duration_s = kPermanentFault;
+    const std::size_t n = words.size();
+    if (n >= 2 && words[n - 2] == "for") {
+      duration_s = parse_time_value(words[n - 1], words[n - 1]);
+      if (!(duration_s > 0))
+        fail("fault " + words[0] + ": the duration after 'for' must be > 0 (leave 'for' out " +
+             "for a permanent fault)");
+      words.resize(n - 2);
+    } else if (n >= 1 && words[n - 1] == "for") {
+      fail("fault: 'for' needs a duration (seconds or H:MM:SS)");
+    }
+    event.fault = parse_fault(words);
+    event.fault.duration_s = duration_s;
+    event.tether = event.fault.tether();
   }
 
   // The spec named by tokens[1] (and tokens[2] for "request"); `next` is set to the index of
@@ -468,6 +496,9 @@ std::string Event::command_text() const {
     case ArgShape::kMessageText:
       out += " " + quote(text);
       break;
+    case ArgShape::kFault:
+      out += " " + fault.command_text();
+      break;
     case ArgShape::kOnOff:
       out += on() ? " on" : " off";
       break;
@@ -531,6 +562,12 @@ std::uint64_t EventScript::fingerprint() const {
     for (double v : e.value) f.add_value(v);
     f.add_value(e.text.size());
     f.add_text(e.text);
+    if (e.kind == EventKind::kFault) {
+      f.add_value(static_cast<int>(e.fault.kind));
+      for (std::int32_t t : e.fault.target) f.add_value(t);
+      for (double m : e.fault.magnitude) f.add_value(m);
+      f.add_value(e.fault.duration_s);
+    }
   }
   return f.value();
 }

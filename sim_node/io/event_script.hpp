@@ -8,6 +8,7 @@
 //     t=+60      key d                   # 60 s after the previous event: the key "d"
 //     t=1:00:00  request turning +1      # H:MM:SS
 //     t=3600     reel_speed 3 0.05 10    # tether, speed [m/s], transition time [s]
+//     t=5000     fault reel_jam 2 for 600   # a fault of the catalogue (docs/faults.md)
 //     t=6000     stop
 //
 // Parsing checks everything that can be checked without the rig (names, argument counts and
@@ -24,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "io/fault_catalogue.hpp"
 #include "io/key_bindings.hpp"
 
 namespace ves::io {
@@ -63,6 +65,7 @@ enum class EventKind {
   kThrustScalar,           // W F[N]: set_thrust_scalar(w, F)
   kThrustVector,           // W Fx Fy Fz [N]: set_thrust_vector(w, Fx, Fy, Fz)
   kAdditionalForce,        // dF/ds[N/m]: set_additional_force(dFds)
+  kFault,                  // KIND ARGS... [for DUR]: a fault of io/fault_catalogue starts
   kStop,                   // (none): end the run at this time
 };
 
@@ -73,13 +76,15 @@ const char* event_name(EventKind kind);
 //   tether:  W for the tether events, -1 otherwise;
 //   value:   the numbers after W in script order (kGun: I, V; kAdditionalForce: dF/ds;
 //            kRequestTurning: the mode; kRequestDamping/-InclinedThrust: 1 on, 0 off);
-//   text:    the key (one character) for kKey, the message for kMessage.
+//   text:    the key (one character) for kKey, the message for kMessage;
+//   fault:   the fault for kFault (tether is then its first index target, or -1).
 struct Event {
   double time_s = 0;  // when it happens [s since the start of the simulation]
   EventKind kind = EventKind::kStop;
   std::int32_t tether = -1;  // W (0-based), -1 when the event has none
   std::array<double, 3> value{0, 0, 0};
   std::string text;
+  Fault fault;       // kFault only
   std::string file;  // where it was written, for the outputs
   int line = 0;
 

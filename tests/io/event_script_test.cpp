@@ -295,9 +295,10 @@ TEST(EventScript, EventNamesAreUniqueAndListed) {
                              EventKind::kThrustScalar,
                              EventKind::kThrustVector,
                              EventKind::kAdditionalForce,
+                             EventKind::kFault,
                              EventKind::kStop};
   for (EventKind k : kinds) EXPECT_TRUE(names.insert(event_name(k)).second) << event_name(k);
-  EXPECT_EQ(names.size(), 17u);
+  EXPECT_EQ(names.size(), 18u);
   EXPECT_STREQ(event_name(EventKind::kRequestInclinedThrust), "request inclined_thrust");
 }
 

@@ -27,19 +27,20 @@ int Reel::set_speed(double now_s, double speed_m_per_s, double duration_s) {
   if (!std::isfinite(speed_m_per_s) || std::isnan(duration_s) || std::isinf(duration_s))
     return command_code::kInvalid;
   if (state_.status == ReelStatus::kDetached) return command_code::kUnavailable;
+  const ReelLimits limits = effective_limits();
   int result = command_code::kOk;
   double v = speed_m_per_s;
-  if (v > limits_.max_speed_m_per_s) {
-    v = limits_.max_speed_m_per_s;
+  if (v > limits.max_speed_m_per_s) {
+    v = limits.max_speed_m_per_s;
     result = command_code::kClamped;
-  } else if (v < limits_.min_speed_m_per_s) {
-    v = limits_.min_speed_m_per_s;
+  } else if (v < limits.min_speed_m_per_s) {
+    v = limits.min_speed_m_per_s;
     result = command_code::kTooSmall;
   }
   const double v0 = state_.speed_m_per_s;
   const double dv = v - v0;
   // Constant acceleration reaching v in duration_s, at most the hardware limit.
-  double acc = limits_.max_acc_m_per_s2;
+  double acc = limits.max_acc_m_per_s2;
   if (duration_s > 0.0 && std::fabs(dv) / duration_s < acc) acc = std::fabs(dv) / duration_s;
   state_.n_phases = 0;
   state_.current_phase = 0;
@@ -58,7 +59,8 @@ int Reel::change_length(double now_s, double delta_length_m, double duration_s) 
   if (!std::isfinite(delta_length_m) || std::isnan(duration_s) || std::isinf(duration_s))
     return command_code::kInvalid;
   if (state_.status == ReelStatus::kDetached) return command_code::kUnavailable;
-  const double a = limits_.max_acc_m_per_s2;
+  const ReelLimits limits = effective_limits();
+  const double a = limits.max_acc_m_per_s2;
   state_.n_phases = 0;
   state_.current_phase = 0;
   state_.status = ReelStatus::kOk;
@@ -76,7 +78,7 @@ int Reel::change_length(double now_s, double delta_length_m, double duration_s) 
   }
   const double D = delta_length_m - stop_distance_m;  // still to go after the stop [m]
   const double dist = std::fabs(D);
-  const double vmax = D > 0.0 ? limits_.max_speed_m_per_s : -limits_.min_speed_m_per_s;
+  const double vmax = D > 0.0 ? limits.max_speed_m_per_s : -limits.min_speed_m_per_s;
   if (dist == 0.0 || vmax <= 0.0) {
     if (state_.n_phases == 0) state_.mode = ReelMode::kSteady;
     if (dist == 0.0) return command_code::kOk;
@@ -108,10 +110,48 @@ void Reel::detach() {
   state_.status = ReelStatus::kDetached;
 }
 
+ReelLimits Reel::effective_limits() const {
+  ReelLimits l = limits_;
+  l.min_speed_m_per_s *= fault_.speed_factor;
+  l.max_speed_m_per_s *= fault_.speed_factor;
+  l.max_acc_m_per_s2 *= fault_.acc_factor;
+  return l;
+}
+
+void Reel::set_fault(double now_s, const ReelFault& fault, bool restoring) {
+  if (fault == fault_) return;  // unchanged (the schedule sets every reel after each change)
+  const bool was_held = fault_.jammed || fault_.stuck;
+  fault_ = fault;
+  if (restoring || state_.status == ReelStatus::kDetached) return;
+  if (fault_.jammed || fault_.stuck) {
+    hold(fault_.jammed ? 0.0 : fault_.stuck_speed_m_per_s);
+    return;
+  }
+  // A degraded motor cannot hold a speed beyond its new limits: it slows down to them.
+  const ReelLimits l = effective_limits();
+  const double v = state_.speed_m_per_s;
+  if (v > l.max_speed_m_per_s || v < l.min_speed_m_per_s) {
+    set_speed(now_s, std::clamp(v, l.min_speed_m_per_s, l.max_speed_m_per_s), 0.0);
+  } else if (was_held && state_.n_phases == 0) {
+    state_.mode = v == 0.0 ? ReelMode::kSteady : ReelMode::kMoving;
+  }
+}
+
+void Reel::hold(double speed_m_per_s) {
+  state_.speed_m_per_s = speed_m_per_s;
+  state_.n_phases = 0;
+  state_.current_phase = 0;
+  state_.mode = speed_m_per_s == 0.0 ? ReelMode::kSteady : ReelMode::kMoving;
+  state_.mode_after = state_.mode;
+}
+
 void Reel::advance(double now_s, double dt_s) {
   double t = now_s;
   const double t_end = now_s + dt_s;
   ReelState& s = state_;
+  // Jammed or stuck: the drum ignores the plan (commands were accepted but do nothing).
+  if ((fault_.jammed || fault_.stuck) && s.status != ReelStatus::kDetached)
+    hold(fault_.jammed ? 0.0 : fault_.stuck_speed_m_per_s);
   while (t < t_end) {
     double seg_end = t_end;
     double acc = 0.0;

@@ -43,6 +43,20 @@ struct ReelState {
   ReelMode mode_after = ReelMode::kSteady;
 };
 
+// Hardware faults of a reel (docs/faults.md). Not part of ReelState: sim_node's fault schedule
+// sets them at fault start and clear and again after a checkpoint restore.
+struct ReelFault {
+  bool jammed = false;  // drum held: speed 0 and the outlet length constant
+  bool stuck = false;   // motor runs at stuck_speed whatever is commanded
+  double stuck_speed_m_per_s = 0.0;
+  double speed_factor = 1.0;  // motor degraded: reel_minspeed / reel_maxspeed scaled, in (0, 1]
+  double acc_factor = 1.0;    // motor degraded: reel_maxacc scaled, in (0, 1]
+  bool operator==(const ReelFault& o) const {
+    return jammed == o.jammed && stuck == o.stuck && stuck_speed_m_per_s == o.stuck_speed_m_per_s &&
+           speed_factor == o.speed_factor && acc_factor == o.acc_factor;
+  }
+};
+
 class Reel {
  public:
   Reel() = default;
@@ -60,6 +74,16 @@ class Reel {
   int change_length(double now_s, double delta_length_m, double duration_s);
   // Stops the reel at once and marks it detached (its tether was cut).
   void detach();
+  // Sets the reel's hardware faults from now_s on. A jam stops the drum at once; a stuck motor
+  // runs at its speed at once; a degraded motor faster than its new limit slows down to it at
+  // its new acceleration. Commands are still accepted (with the codes of the degraded limits)
+  // while jammed or stuck, but have no effect: the plan is dropped at the next advance.
+  // With `restoring` only the fault is set (the state restored from a checkpoint already shows
+  // its start).
+  void set_fault(double now_s, const ReelFault& fault, bool restoring = false);
+  const ReelFault& fault() const { return fault_; }
+  // The limits in effect: the hardware limits, scaled by a degraded motor.
+  ReelLimits effective_limits() const;
 
   // Advances the reel motion exactly from now_s to now_s + dt_s.
   void advance(double now_s, double dt_s);
@@ -72,8 +96,10 @@ class Reel {
 
  private:
   void add_phase(double acc, double end_s, double end_speed);
+  void hold(double speed_m_per_s);  // constant speed, no plan (a jammed or stuck drum)
   ReelLimits limits_;
   ReelState state_;
+  ReelFault fault_;
 };
 
 }  // namespace ves

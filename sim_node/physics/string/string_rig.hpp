@@ -190,6 +190,11 @@ class StringRig {
   int set_additional_force(double dFds_N_per_m);
   int cut_tether(int w);  // sever main tether w at its root
 
+  // ---- hardware faults (docs/faults.md; set by sim_node's fault schedule, not in the state:
+  // it sets them again after a restore). kOk, or kBadIndex for w outside 0..Nw-1. ----
+  // The main reel of tether w (Reel::set_fault; `restoring`: after restore_state).
+  int set_reel_fault(int w, const ReelFault& fault, bool restoring = false);
+
   // ---- electrodynamics (Table 2). Commands take effect at the next step (or update_electrics).
   // set_gun_CV: clamps (I, V) to the gun limits (electron_gun.hpp), stores and returns the
   // values applied in I and V; kOk if unchanged, kClamped if clamped, kInvalid for NaN/inf.

@@ -199,6 +199,12 @@ int StringRig::cut_tether(int w) {
   return command_code::kOk;
 }
 
+int StringRig::set_reel_fault(int w, const ReelFault& fault, bool restoring) {
+  if (w < 0 || w >= params_.Nw) return command_code::kBadIndex;
+  state_.reels[size_t(strings_[size_t(w)].reel)].set_fault(state_.time_s, fault, restoring);
+  return command_code::kOk;
+}
+
 int StringRig::set_string_temperature(int s, const double* T_K, int n) {
   if (s < 0 || s >= string_count()) return command_code::kBadIndex;
   if (T_K == nullptr) return command_code::kInvalid;

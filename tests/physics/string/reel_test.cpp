@@ -146,5 +146,86 @@ TEST(Reel, InconsistentLimitsThrow) {
   EXPECT_THROW(Reel(limits(), 2000.0), std::invalid_argument);  // more than the capacity
 }
 
+// ---- hardware faults (docs/faults.md) ----------------------------------------------------------
+
+TEST(ReelFaults, JamHoldsTheDrumWhateverIsCommandedAndClears) {
+  Reel reel(limits(), 1000.0);
+  ASSERT_EQ(reel.set_speed(0.0, 0.05, 0.0), command_code::kOk);
+  run(reel, 0.0, 20.0, 0.5);
+  ASSERT_EQ(reel.state().speed_m_per_s, 0.05);
+  ReelFault jam;
+  jam.jammed = true;
+  reel.set_fault(20.0, jam);
+  const double held_m = reel.state().outlet_m;
+  EXPECT_EQ(reel.state().speed_m_per_s, 0.0);
+  EXPECT_EQ(reel.state().mode, ReelMode::kSteady);
+  run(reel, 20.0, 50.0, 0.5);
+  // A command is accepted (the controller takes it) but the drum does not turn.
+  EXPECT_EQ(reel.set_speed(50.0, 0.08, 1.0), command_code::kOk);
+  EXPECT_EQ(reel.change_length(50.0, 10.0, 100.0), command_code::kOk);
+  run(reel, 50.0, 200.0, 0.5);
+  EXPECT_EQ(reel.state().outlet_m, held_m);
+  EXPECT_EQ(reel.state().mode, ReelMode::kSteady);
+  // Cleared: the reel is steady and follows commands again.
+  reel.set_fault(200.0, ReelFault{});
+  EXPECT_EQ(reel.state().mode, ReelMode::kSteady);
+  EXPECT_EQ(reel.set_speed(200.0, 0.05, 5.0), command_code::kOk);
+  run(reel, 200.0, 215.0, 0.5);
+  EXPECT_NEAR(reel.state().outlet_m, held_m + 0.5 * 0.01 * 5 * 5 + 0.05 * 10, 1e-9);
+}
+
+TEST(ReelFaults, StuckMotorRunsAtItsSpeedAndKeepsItAfterTheClear) {
+  Reel reel(limits(), 1000.0);
+  ReelFault stuck;
+  stuck.stuck = true;
+  stuck.stuck_speed_m_per_s = -0.02;
+  reel.set_fault(0.0, stuck);
+  EXPECT_EQ(reel.state().mode, ReelMode::kMoving);
+  EXPECT_EQ(reel.set_speed(0.0, 0.1, 0.0), command_code::kOk);  // accepted, ignored
+  run(reel, 0.0, 100.0, 0.7);
+  EXPECT_NEAR(reel.state().outlet_m, 1000.0 - 0.02 * 100.0, 1e-9);
+  EXPECT_EQ(reel.state().speed_m_per_s, -0.02);
+  reel.set_fault(100.0, ReelFault{});
+  run(reel, 100.0, 110.0, 0.7);
+  EXPECT_EQ(reel.state().mode, ReelMode::kMoving);
+  EXPECT_NEAR(reel.state().outlet_m, 1000.0 - 0.02 * 110.0, 1e-9);
+  // A stuck motor still stops at the full reel.
+  reel.set_fault(110.0, stuck);
+  run(reel, 110.0, 1e5, 10.0);
+  EXPECT_EQ(reel.state().outlet_m, 100.0);
+  EXPECT_EQ(reel.state().status, ReelStatus::kFull);
+}
+
+TEST(ReelFaults, DegradedMotorHasLowerLimitsAndSlowsDownToThem) {
+  Reel reel(limits(), 1000.0);
+  ASSERT_EQ(reel.set_speed(0.0, 0.1, 0.0), command_code::kOk);
+  run(reel, 0.0, 20.0, 0.5);
+  ReelFault degraded;
+  degraded.speed_factor = 0.5;
+  degraded.acc_factor = 0.25;
+  reel.set_fault(20.0, degraded);
+  EXPECT_EQ(reel.effective_limits().max_speed_m_per_s, 0.05);
+  EXPECT_EQ(reel.effective_limits().min_speed_m_per_s, -0.05);
+  EXPECT_EQ(reel.effective_limits().max_acc_m_per_s2, 0.0025);
+  // From 0.1 to 0.05 m/s at 0.0025 m/s^2: 20 s.
+  EXPECT_NEAR(reel.command_time_remaining_s(20.0), 20.0, 1e-12);
+  run(reel, 20.0, 50.0, 0.5);
+  EXPECT_EQ(reel.state().speed_m_per_s, 0.05);
+  EXPECT_EQ(reel.set_speed(50.0, 0.08, 0.0), command_code::kClamped);
+  EXPECT_EQ(reel.set_speed(50.0, -0.08, 0.0), command_code::kTooSmall);
+  // Reversing from +0.05 to -0.05 takes 0.1 / 0.0025 = 40 s.
+  EXPECT_NEAR(reel.command_time_remaining_s(50.0), 40.0, 1e-12);
+  // Cleared: the nominal limits again.
+  reel.set_fault(60.0, ReelFault{});
+  EXPECT_EQ(reel.set_speed(60.0, 0.08, 0.0), command_code::kOk);
+  // Restoring a fault sets it without a transient (the state already shows it).
+  Reel restored(limits(), 1000.0);
+  ASSERT_EQ(restored.set_speed(0.0, 0.1, 0.0), command_code::kOk);
+  run(restored, 0.0, 20.0, 0.5);
+  restored.set_fault(20.0, degraded, true);
+  EXPECT_EQ(restored.state().mode, ReelMode::kMoving);
+  EXPECT_EQ(restored.state().speed_m_per_s, 0.1);
+}
+
 }  // namespace
 }  // namespace ves
