@@ -4,6 +4,7 @@
 // (the reel encoder's slip) are applied to the virtual sensors here.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -15,7 +16,13 @@ namespace ves::app {
 
 class StringFaultEffects final : public FaultEngine {
  public:
-  explicit StringFaultEffects(StringRig& rig);
+  // `note(kind, text, source)` records an effect in the events output (a tether_cut).
+  using Note = std::function<void(const std::string&, const std::string&, const std::string&)>;
+  StringFaultEffects(StringRig& rig, Note note);
+
+  // At every tick: cuts a tether weakened by tether_strand_break where its tension exceeds the
+  // fault's BREAK_TENSION (at the most loaded segment).
+  void check_overloads(const std::vector<ActiveFault>& active);
 
   // Checks a scripted fault against the rig before the run (magnitudes that depend on the
   // hardware limits, targets that must exist): "" when fine, else the reason.
@@ -38,7 +45,9 @@ class StringFaultEffects final : public FaultEngine {
 
  private:
   void apply(const std::vector<ActiveFault>& active, bool restoring);
+  std::string cut(int w, double s_m, const std::string& source);
   StringRig& rig_;
+  Note note_;
   std::vector<double> slip_cleared_m_;  // per main reel: slip of cleared faults [m]
 };
 

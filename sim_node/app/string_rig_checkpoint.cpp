@@ -166,6 +166,7 @@ void put_rig_state(io::StateFileWriter& w, const StringRigState& s) {
                   {static_cast<std::int64_t>(r.mode), static_cast<std::int64_t>(r.status),
                    r.n_phases, r.current_phase, static_cast<std::int64_t>(r.mode_after)});
   }
+  w.put_doubles("rig.segment_ea_factor", s.segment_ea_factor);
   w.put_doubles("rig.reel_real", reel_d, {s.reels.size(), kReelDoubles});
   w.put_int64s("rig.reel_int", reel_i, {s.reels.size(), kReelInts});
 }
@@ -216,6 +217,11 @@ void get_rig_state(const io::StateFileReader& r, StringRigState& s) {
   for (std::vector<char>* a : {&s.root_attached, &s.thrust_scalar_mode})
     for (char& c : *a) c = static_cast<char>(ints[next_int++]);
 
+  // Absent in checkpoints from before faults: every segment intact.
+  if (r.has_variable("rig.segment_ea_factor"))
+    s.segment_ea_factor = r.get_doubles("rig.segment_ea_factor", {s.segment_ea_factor.size()});
+  else
+    std::fill(s.segment_ea_factor.begin(), s.segment_ea_factor.end(), 1.0);
   const std::vector<double> reel_d = r.get_doubles("rig.reel_real", {s.reels.size(), kReelDoubles});
   const std::vector<std::int64_t> reel_i =
       r.get_int64s("rig.reel_int", {s.reels.size(), kReelInts});

@@ -88,7 +88,10 @@ StringSimulation::StringSimulation(const io::SimOptions& options, bool write_out
                             options.eventfile != io::find_option("eventfile")->default_text),
       io::parse_key_option(options.key));
   script_.check_tether_indices(options.Nw);
-  fault_effects_ = std::make_unique<StringFaultEffects>(*rig_);
+  fault_effects_ = std::make_unique<StringFaultEffects>(
+      *rig_, [this](const std::string& kind, const std::string& text, const std::string& source) {
+        record_event(kind, text, source);
+      });
   for (const io::Event& e : script_.events()) {
     if (e.kind != io::EventKind::kFault) continue;
     const std::string why = fault_effects_->check(e.fault);
@@ -120,8 +123,8 @@ StringSimulation::StringSimulation(const io::SimOptions& options, bool write_out
         scalar("sw_vy", "m/s", "solar wind velocity y"),
         scalar("sw_vz", "m/s", "solar wind velocity z"),
         scalar("sw_filled", "1", "1 where the solar wind value is gap-filled or synthetic"),
-        scalar("gun_current", "A", "electron gun current set"),
-        scalar("gun_voltage", "V", "electron gun voltage set"),
+        scalar("gun_current", "A", "electron gun beam current (as set; faults included)"),
+        scalar("gun_voltage", "V", "electron gun beam voltage (as set; faults included)"),
         scalar("sc_potential", "V", "spacecraft potential from the charge balance"),
         scalar("plasma_density", "m-3", "plasma density used by the electric model"),
         scalar("sc_q_s", "1", "spacecraft attitude quaternion  scalar part from body to frame"),
@@ -140,7 +143,7 @@ StringSimulation::StringSimulation(const io::SimOptions& options, bool write_out
         per("reel_speed", "m/s", "reel outlet speed"),
         per("reel_mode", "1",
             "reel mode of Table 2: 1 steady 2 moving 3 speed command 4 length command"),
-        per("potentiometer", "Ohm", "potentiometer resistance set"),
+        per("potentiometer", "Ohm", "potentiometer resistance in effect (inf: open fault)"),
         per("potdrop", "V", "potential drop over the potentiometer"),
         per("tether_current", "A", "electron current collected by the tether at its root"),
         per("temperature_mean", "K", "mean wire temperature of the tether"),
@@ -296,7 +299,7 @@ SensorsData StringSimulation::sensors(std::uint64_t tick) {
   s.damping_mode_requested = requests_.damping_mode;
   s.turning_mode_requested = requests_.turning_mode;
   s.inclined_thrust_maximisation_requested = requests_.inclined_thrust_maximisation;
-  s.tether0_cut = requests_.tether0_cut;
+  s.tether0_cut = requests_.tether0_cut || rig_->tether_cut(0);  // a key, an event or a fault
   return s;
 }
 
@@ -442,6 +445,12 @@ bool StringSimulation::handle_due_events(double t_s) {
     write_pending_record();
     faults_.clear_due(rig_->get_time(), *fault_effects_, events_);
   }
+  if (std::any_of(faults_.active().begin(), faults_.active().end(), [](const ActiveFault& a) {
+        return a.fault.kind == io::FaultKind::kTetherStrandBreak;
+      })) {
+    write_pending_record();  // an overload may cut a tether now
+    fault_effects_->check_overloads(faults_.active());
+  }
   const io::EventScript::Range due = script_.pop_due(t_s);
   if (!due.empty()) write_pending_record();
   for (const io::Event& e : due) {
@@ -451,12 +460,11 @@ bool StringSimulation::handle_due_events(double t_s) {
         handle_key(e.text, e.where());
         break;
       case io::EventKind::kCutTether: {
-        const int code = rig_->cut_tether(e.tether);
-        io::apply_request_event(e, requests_);
-        record_event(code == 0 ? "tether_cut" : "rejected",
-                     "tether " + std::to_string(e.tether) +
-                         (code == 0 ? " cut at its root" : " was already cut"),
-                     e.where());
+        // The root cut of the fault catalogue: `cut_tether W` is `fault tether_cut W 0`.
+        io::Fault cut;
+        cut.kind = io::FaultKind::kTetherCut;
+        cut.target[0] = e.tether;
+        faults_.start(cut, rig_->get_time(), e.where(), *fault_effects_, events_);
         break;
       }
       case io::EventKind::kFault:
@@ -520,7 +528,7 @@ void StringSimulation::write_record() {
                                                     ob.reel_speed_m_per_s.begin() + long(nw)));
   for (std::size_t i = 0; i < nw; ++i) buf[i] = ob.reel_mode[i];
   w.set(w.column("reel_mode"), buf);
-  for (std::size_t i = 0; i < nw; ++i) buf[i] = rig_->get_resistance(static_cast<int>(i));
+  for (std::size_t i = 0; i < nw; ++i) buf[i] = rig_->effective_resistance(static_cast<int>(i));
   w.set(w.column("potentiometer"), buf);
   w.set(w.column("potdrop"), ob.potdrop_V);
   w.set(w.column("tether_current"), ob.tether_current_A);

@@ -371,6 +371,9 @@ struct LineParser {
       fail("fault: 'for' needs a duration (seconds or H:MM:SS)");
     }
     event.fault = parse_fault(words);
+    if (duration_s != kPermanentFault && fault_spec(event.fault.kind).permanent_only)
+      fail("fault " + words[0] + " cannot clear (the damage is permanent): leave out 'for " +
+           "DURATION'");
     event.fault.duration_s = duration_s;
     event.tether = event.fault.tether();
   }

@@ -18,6 +18,13 @@ namespace {
 constexpr FaultTargetSpec kTetherW{"W", nullptr};
 constexpr FaultTargetSpec kNoTarget{"", nullptr};
 constexpr FaultMagnitudeSpec kNoMagnitude{"", "", 0, 0, false};
+constexpr FaultMagnitudeSpec kFactor(const char* name) {
+  return FaultMagnitudeSpec{name, "1", 0, 1, true};  // a fraction of the nominal, in (0, 1]
+}
+constexpr std::array<FaultMagnitudeSpec, kMaxFaultMagnitudes> kNoMagnitudes{
+    kNoMagnitude, kNoMagnitude, kNoMagnitude};
+constexpr std::array<FaultTargetSpec, kMaxFaultTargets> kNoTargets{kNoTarget, kNoTarget};
+constexpr std::array<FaultTargetSpec, kMaxFaultTargets> kTether{kTetherW, kNoTarget};
 
 // ---- THE CATALOGUE: one row per kind -----------------------------------------------------------
 // {kind, name, target count, {targets}, magnitude count, {magnitudes}, meaning, flight sees}
@@ -64,8 +71,107 @@ const std::vector<FaultKindSpec> kCatalogue = {
      "the motor of main reel W is degraded: its speed limits reel_minspeed, reel_maxspeed are "
      "scaled by SPEED_FACTOR and reel_maxacc by ACC_FACTOR; a faster reel slows down to the new "
      "limit at the new acceleration",
-     "reel speed commands beyond the reduced limits are clamped with the codes of a limit "
-     "(VES_CLAMPED above, VES_TOO_SMALL below); HardwareLimits still shows the nominal limits"},
+     "the Table 2 calls return what flight_node predicts from the nominal HardwareLimits "
+     "(VES_OK for a command within them); the sim clamps to the reduced limits and records a "
+     "clamped event; the reel mode, speed and outlet length show the shortfall"},
+    {FaultKind::kGunOff, "gun_off", 0, kNoTargets, 0, kNoMagnitudes,
+     "the electron gun fails (cathode or high-voltage supply): no beam, so nothing removes the "
+     "electrons the tethers collect and the spacecraft and tether potentials collapse toward "
+     "the plasma potential; the E-sail thrust vanishes",
+     "set_gun_CV is accepted (VES_OK, the values as commanded: the controller does not know); "
+     "get_scpot, the potential drops and the tension changes show the failure"},
+    {FaultKind::kGunDegraded,
+     "gun_degraded",
+     0,
+     kNoTargets,
+     3,
+     {kFactor("CURRENT_FACTOR"), kFactor("VOLTAGE_FACTOR"), kFactor("POWER_FACTOR")},
+     "the electron gun is degraded: its limits gun_maxcurrent, gun_maxvoltage and gun_maxpower "
+     "are scaled by the factors (the perveance limit stays); a beam beyond them is cut back at "
+     "once",
+     "set_gun_CV returns what flight_node predicts from the nominal HardwareLimits (VES_OK "
+     "within them); the sim clamps to the reduced limits and records a clamped event; get_scpot "
+     "and the potential drops show the weaker beam"},
+    {FaultKind::kGunStuck, "gun_stuck", 0, kNoTargets, 0, kNoMagnitudes,
+     "the gun's controller is stuck: the beam keeps the current and voltage it had when the "
+     "fault started, whatever is commanded",
+     "set_gun_CV is accepted (VES_OK, the values as commanded) but the beam does not change; "
+     "get_scpot shows it"},
+    {FaultKind::kPotentiometerOpen, "potentiometer_open", 1, kTether, 0, kNoMagnitudes,
+     "the potentiometer of tether W fails open: the tether is disconnected from the spacecraft, "
+     "floats near the plasma potential (taken as 0 V) and collects no current; no E-sail force "
+     "on it",
+     "set_resistance is accepted (VES_OK) but has no effect; get_potdrop of tether W reads the "
+     "spacecraft potential (the whole voltage is over the open contact)"},
+    {FaultKind::kPotentiometerShort, "potentiometer_short", 1, kTether, 0, kNoMagnitudes,
+     "the potentiometer of tether W fails short: R = 0 whatever is set, the tether sits at the "
+     "spacecraft potential",
+     "set_resistance is accepted (VES_OK) but has no effect; get_potdrop of tether W reads 0"},
+    {FaultKind::kPotentiometerStuck,
+     "potentiometer_stuck",
+     1,
+     kTether,
+     1,
+     {FaultMagnitudeSpec{"R", "Ohm", 0, kInf, false}, kNoMagnitude, kNoMagnitude},
+     "the potentiometer of tether W is stuck at R (at most max_resistance) whatever is set",
+     "set_resistance is accepted (VES_OK) but has no effect; get_potdrop of tether W reads "
+     "I R with the stuck R"},
+    {FaultKind::kThrusterOff, "thruster_off", 1, kTether, 0, kNoMagnitudes,
+     "the thruster of Remote Unit W fails off: no thrust whatever is commanded",
+     "set_thrust_scalar and set_thrust_vector are accepted (VES_OK: a thruster has no "
+     "feedback); only the motion of Remote Unit W (tip direction, tensions) shows it"},
+    {FaultKind::kThrusterStuckOn,
+     "thruster_stuck_on",
+     1,
+     kTether,
+     1,
+     {FaultMagnitudeSpec{"THRUST", "N", -kInf, kInf, false}, kNoMagnitude, kNoMagnitude},
+     "the thruster valve of Remote Unit W is stuck open: it fires THRUST along the direction "
+     "of rotation (negative: against it) whatever is commanded",
+     "thrust commands are accepted (VES_OK) but ignored; the spin rate and the tip direction "
+     "show it"},
+    {FaultKind::kThrusterDegraded,
+     "thruster_degraded",
+     1,
+     kTether,
+     1,
+     {kFactor("FACTOR"), kNoMagnitude, kNoMagnitude},
+     "the thruster of Remote Unit W is degraded (clogged, low pressure): it gives FACTOR times "
+     "the commanded thrust",
+     "thrust commands are accepted (VES_OK); the motion of Remote Unit W shows the shortfall"},
+    {FaultKind::kTetherCut,
+     "tether_cut",
+     1,
+     kTether,
+     1,
+     {FaultMagnitudeSpec{"S", "m", 0, kInf, false}, kNoMagnitude, kNoMagnitude},
+     "main tether W is severed S metres from its root (at the grid node nearest to S; S = 0: "
+     "at the root, the event cut_tether W): the outer part flies off with its Remote Unit, the "
+     "inner part stays on the reel, which stops",
+     "tether0_cut() returns 1 for tether 0; after a root cut the root direction is (0,0,0) and "
+     "reel commands return VES_EUNAVAIL; after a cut at S > 0 the sim rejects reel commands "
+     "(a rejected event); get_tether_outlet_length reads the remaining length and the root "
+     "tension that of the inner part (0 for a root cut)",
+     true},
+    {FaultKind::kTetherStrandBreak,
+     "tether_strand_break",
+     1,
+     kTether,
+     2,
+     {kFactor("EA_FACTOR"), FaultMagnitudeSpec{"BREAK_TENSION", "N", 0, kInf, true}, kNoMagnitude},
+     "strands of the Hoytether of tether W break: the intact strands carry the load, so EA (and "
+     "the material damping) of the whole tether is scaled by EA_FACTOR, and the weakened tether "
+     "breaks where its tension first exceeds BREAK_TENSION (checked at every tick)",
+     "nothing at once but a longer, softer tether (tensions, tip directions); an overload cut "
+     "then shows as tether_cut",
+     true},
+    {FaultKind::kRemoteUnitLost, "remote_unit_lost", 1, kTether, 0, kNoMagnitudes,
+     "Remote Unit W breaks off its tether (the last segment is cut): its mass leaves with it "
+     "and the tether end is free",
+     "the tip direction of W reads (0,0,0) (get_tether_tip_direction: the camera no longer finds "
+     "it); the sim rejects reel commands on tether W (a rejected event); the root tension "
+     "drops",
+     true},
 };
 
 bool read_number(const std::string& text, double& out) {

@@ -24,10 +24,22 @@
 namespace ves::io {
 
 enum class FaultKind {
-  kReelJam,       // W: main reel W held, speed 0
-  kReelStuck,     // W SPEED: main reel W runs at SPEED whatever is commanded
-  kReelSlip,      // W RATE: the outlet length reading of reel W drifts from the truth
-  kReelDegraded,  // W SPEED_FACTOR ACC_FACTOR: lower max speed and acceleration of reel W
+  kReelJam,             // W: main reel W held, speed 0
+  kReelStuck,           // W SPEED: main reel W runs at SPEED whatever is commanded
+  kReelSlip,            // W RATE: the outlet length reading of reel W drifts from the truth
+  kReelDegraded,        // W SPEED_FACTOR ACC_FACTOR: lower max speed and acceleration of reel W
+  kGunOff,              // the electron gun emits nothing
+  kGunDegraded,         // CURRENT_FACTOR VOLTAGE_FACTOR POWER_FACTOR: lower gun limits
+  kGunStuck,            // the gun's beam stays at its setting of the fault's start
+  kPotentiometerOpen,   // W: potentiometer of tether W open
+  kPotentiometerShort,  // W: potentiometer of tether W shorted
+  kPotentiometerStuck,  // W R: potentiometer of tether W stuck at R
+  kThrusterOff,         // W: thruster of Remote Unit W failed off
+  kThrusterStuckOn,     // W F: thruster of Remote Unit W stuck firing F along the rotation
+  kThrusterDegraded,    // W FACTOR: thruster of Remote Unit W gives FACTOR of the command
+  kTetherCut,           // W S: tether W severed S metres from its root (the event cut_tether W)
+  kTetherStrandBreak,   // W EA_FACTOR BREAK_TENSION: Hoytether strands of tether W broken
+  kRemoteUnitLost,      // W: Remote Unit W breaks off its tether
 };
 
 inline constexpr std::size_t kMaxFaultTargets = 2;
@@ -58,8 +70,9 @@ struct FaultKindSpec {
   std::array<FaultTargetSpec, kMaxFaultTargets> targets;
   std::size_t magnitude_count;
   std::array<FaultMagnitudeSpec, kMaxFaultMagnitudes> magnitudes;
-  const char* meaning;      // the physical meaning, one line
-  const char* flight_sees;  // what the flight algorithm sees (sensors, Table 2 codes)
+  const char* meaning;          // the physical meaning, one line
+  const char* flight_sees;      // what the flight algorithm sees (sensors, Table 2 codes)
+  bool permanent_only = false;  // cannot clear (a cut): `for DUR` is an error
 };
 
 // The whole table, in catalogue order.

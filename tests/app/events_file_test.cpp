@@ -51,16 +51,18 @@ TEST(EventsFile, CutTetherRequestsAndClampedCommands) {
   EXPECT_TRUE(damping_seen);
 
   const std::vector<std::string> lines = lines_of(test::read_file(base + ".events.csv"));
-  ASSERT_GE(lines.size(), 7u);
+  ASSERT_GE(lines.size(), 8u);
   EXPECT_EQ(lines[0], "time_s,kind,text,source");
   EXPECT_EQ(lines[1], "100,script,cut_tether 0," + script + ":1");
   EXPECT_EQ(lines[2], "100,tether_cut,tether 0 cut at its root," + script + ":1");
-  EXPECT_EQ(lines[3], "150,script,request damping on," + script + ":2");
-  EXPECT_EQ(lines[4], "200,script,reel_speed 2 5 10," + script + ":3");
-  EXPECT_EQ(lines[5], "200,clamped,reel_speed 2 5 10: clamped or rejected by the hardware limits," +
+  // cut_tether W is the fault tether_cut W 0 (docs/faults.md).
+  EXPECT_EQ(lines[3], "100,fault_start,tether_cut W=0 S=0 m (permanent)," + script + ":1");
+  EXPECT_EQ(lines[4], "150,script,request damping on," + script + ":2");
+  EXPECT_EQ(lines[5], "200,script,reel_speed 2 5 10," + script + ":3");
+  EXPECT_EQ(lines[6], "200,clamped,reel_speed 2 5 10: clamped or rejected by the hardware limits," +
                           script + ":3");
   // RFC 4180 quoting of a text with a comma and quotes.
-  EXPECT_NE(lines[6].find("250,script,\"message \"\"a, quoted"), std::string::npos) << lines[6];
+  EXPECT_NE(lines[7].find("250,script,\"message \"\"a, quoted"), std::string::npos) << lines[7];
   std::filesystem::remove_all(dir);
 }
 

@@ -33,13 +33,16 @@ std::vector<std::string> small_rig(const std::string& script, const std::string&
 // Runs `script` on a 4-tether rig to t_end_s, recording tether 1 at every tick.
 FaultRun run_script(
     const std::string& name, const std::string& script_text, double t_end_s,
-    const std::function<void(StringSimulation&, const SensorsData&)>& at_tick = nullptr) {
+    const std::function<void(StringSimulation&, const SensorsData&)>& at_tick = nullptr,
+    const std::vector<std::string>& more_options = {}) {
   FaultRun r;
   r.dir = test::temp_dir(name);
   const std::string script = (r.dir / "faults.ves").string();
   test::write_file(script, script_text);
   r.base = (r.dir / "run").string();
-  StringSimulation sim(test::make_options(small_rig(script, r.base)));
+  std::vector<std::string> options = small_rig(script, r.base);
+  options.insert(options.end(), more_options.begin(), more_options.end());
+  StringSimulation sim(test::make_options(options));
   test::run_free(sim, "", t_end_s, [&](const SensorsData& s) {
     r.tether1[s.time_s] = s.tethers[1];
     r.truth1[s.time_s] = sim.rig().get_tether_outlet_length(1);
@@ -155,6 +158,121 @@ TEST(StringFaults, FaultOnACutTetherIsRejectedAndLogged) {
       events_of(r).find("20,fault_rejected,reel_jam W=1 (permanent): tether 1 is already cut"),
       std::string::npos)
       << events_of(r);
+  std::filesystem::remove_all(r.dir);
+}
+
+TEST(StringFaults, GunOffStuckAndDegraded) {
+  std::map<double, double> current_A, scpot_V;
+  const FaultRun r = run_script("gun",
+                                "t=0 gun 0.01 20000\n"
+                                "t=100 fault gun_off for 100\n"
+                                "t=300 fault gun_stuck for 100\n"
+                                "t=320 gun 0.02 10000\n"
+                                "t=500 fault gun_degraded 0.5 0.5 1\n"
+                                "t=520 gun 0.04 30000\n",
+                                601.0, [&](StringSimulation& sim, const SensorsData& s) {
+                                  current_A[s.time_s] = sim.rig().observables().gun_current_A;
+                                  scpot_V[s.time_s] = s.scpot_V;
+                                });
+  EXPECT_EQ(current_A.at(95.0), 0.01);
+  EXPECT_EQ(current_A.at(150.0), 0.0);                   // off: no beam
+  EXPECT_LT(scpot_V.at(195.0), 0.5 * scpot_V.at(95.0));  // the potential collapses
+  EXPECT_EQ(current_A.at(250.0), 0.01);                  // back after the clear
+  EXPECT_EQ(current_A.at(350.0), 0.01);                  // stuck at the setting of t = 300
+  EXPECT_EQ(current_A.at(450.0), 0.02);        // the command of t = 320 acts after the clear
+  EXPECT_LE(current_A.at(600.0), 0.5 * 0.05);  // degraded: at most half gun_maxcurrent
+  const std::string events = events_of(r);
+  EXPECT_NE(events.find("520,clamped,gun 0.04 30000"), std::string::npos) << events;
+  EXPECT_EQ(events.find("320,clamped"), std::string::npos) << events;  // accepted while stuck
+  std::filesystem::remove_all(r.dir);
+}
+
+TEST(StringFaults, PotentiometerOpenShortAndStuck) {
+  std::map<double, std::vector<double>> potdrop_V, current_A;
+  std::map<double, double> scpot_V;
+  const FaultRun r = run_script("pot",
+                                "t=0 gun 0.01 20000\n"
+                                "t=0 resistance 0 1e5\nt=0 resistance 1 1e5\nt=0 resistance 2 1e5\n"
+                                "t=100 fault potentiometer_open 0 for 100\n"
+                                "t=100 fault potentiometer_short 1\n"
+                                "t=100 fault potentiometer_stuck 2 3e5\n",
+                                301.0, [&](StringSimulation& sim, const SensorsData& s) {
+                                  std::vector<double> d, c;
+                                  for (int w = 0; w < 3; ++w) {
+                                    d.push_back(s.tethers[size_t(w)].potdrop_V);
+                                    c.push_back(sim.rig().get_tether_current(w));
+                                  }
+                                  potdrop_V[s.time_s] = d;
+                                  current_A[s.time_s] = c;
+                                  scpot_V[s.time_s] = s.scpot_V;
+                                });
+  EXPECT_GT(potdrop_V.at(95.0)[0], 0.0);
+  // Open: no current, the drop is the whole spacecraft potential.
+  EXPECT_EQ(current_A.at(150.0)[0], 0.0);
+  EXPECT_EQ(potdrop_V.at(150.0)[0], scpot_V.at(150.0));
+  EXPECT_GT(current_A.at(250.0)[0], 0.0);  // closed again after the clear
+  // Short: no drop. Stuck: I R with R = 3e5 Ohm.
+  EXPECT_EQ(potdrop_V.at(150.0)[1], 0.0);
+  EXPECT_NEAR(potdrop_V.at(150.0)[2], current_A.at(150.0)[2] * 3e5, 1e-6 * potdrop_V.at(150.0)[2]);
+  const std::string csv = test::read_file(r.base + ".csv");
+  EXPECT_NE(csv.find("inf"), std::string::npos);  // the open potentiometer in the outputs
+  std::filesystem::remove_all(r.dir);
+}
+
+TEST(StringFaults, ThrusterOffStuckOnAndDegraded) {
+  std::map<double, double> thrust_N;
+  // (Almost) no solar wind: the thrust is that of the thrusters alone.
+  const FaultRun r = run_script("thruster",
+                                "t=0 thrust_scalar 1 0.001\n"
+                                "t=100 fault thruster_off 1 for 100\n"
+                                "t=300 fault thruster_degraded 1 0.25 for 100\n"
+                                "t=500 fault thruster_stuck_on 2 0.002\n",
+                                601.0,
+                                [&](StringSimulation& sim, const SensorsData& s) {
+                                  thrust_N[s.time_s] = sim.rig().state().thrust_N.norm();
+                                },
+                                {"nSW=1e-30"});
+  EXPECT_NEAR(thrust_N.at(95.0), 1e-3, 1e-12);
+  EXPECT_LT(thrust_N.at(150.0), 1e-12);             // off
+  EXPECT_NEAR(thrust_N.at(350.0), 0.25e-3, 1e-12);  // degraded
+  EXPECT_NEAR(thrust_N.at(450.0), 1e-3, 1e-12);     // cleared
+  // Stuck on: 2 mN at Remote Unit 2 besides the commanded 1 mN at Remote Unit 1.
+  EXPECT_GT(thrust_N.at(600.0), 1e-3 - 1e-12);
+  EXPECT_LT(thrust_N.at(600.0), 3e-3 + 1e-12);
+  EXPECT_GT(thrust_N.at(600.0), thrust_N.at(450.0) + 1e-4);
+  std::filesystem::remove_all(r.dir);
+}
+
+TEST(StringFaults, TetherCutAtSRemoteUnitLostAndStrandBreakOverload) {
+  const FaultRun r = run_script("tether",
+                                "t=100 fault tether_cut 1 800\n"
+                                "t=100 fault remote_unit_lost 2\n"
+                                "t=100 fault tether_strand_break 3 0.5 1e-6\n"
+                                "t=150 reel_speed 1 0.05 0\n",
+                                201.0);
+  // The remaining length: the grid node nearest to 800 m (Np = 6: nodes every 400 m).
+  EXPECT_EQ(r.tether1.at(150.0).outlet_length_m, 800.0);
+  const std::string events = events_of(r);
+  EXPECT_NE(events.find("100,tether_cut,tether 1 cut 800 m from its root"), std::string::npos)
+      << events;
+  EXPECT_NE(events.find("100,tether_cut,tether 2 lost its Remote Unit"), std::string::npos);
+  // The weakened tether 3 is loaded beyond 1 uN at once: cut at the next tick.
+  EXPECT_NE(events.find("105,overload,tether 3: tension"), std::string::npos) << events;
+  EXPECT_NE(events.find("105,tether_cut,tether 3 cut"), std::string::npos);
+  EXPECT_NE(events.find("150,clamped,reel_speed 1 0.05 0"), std::string::npos);  // unavailable
+  std::filesystem::remove_all(r.dir);
+}
+
+TEST(StringFaults, CutTetherEventIsTheRootCutFault) {
+  const FaultRun r =
+      run_script("cut_event", "t=10 cut_tether 0\nt=20 fault tether_cut 0 0\n", 31.0);
+  EXPECT_TRUE(r.tether1.at(30.0).outlet_length_m > 0);
+  const std::string events = events_of(r);
+  EXPECT_NE(events.find("10,tether_cut,tether 0 cut at its root"), std::string::npos) << events;
+  EXPECT_NE(events.find("10,fault_start,tether_cut W=0 S=0 m (permanent)"), std::string::npos);
+  EXPECT_NE(
+      events.find("20,fault_rejected,tether_cut W=0 S=0 m (permanent): tether 0 is already cut"),
+      std::string::npos);
   std::filesystem::remove_all(r.dir);
 }
 

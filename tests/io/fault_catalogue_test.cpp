@@ -126,6 +126,11 @@ TEST(FaultCatalogue, ErrorsNameTheLineAndTheProblem) {
   EXPECT_NE(parse_error("t=5 fault reel_jam 0 for 0\n").find("must be > 0"), std::string::npos);
   EXPECT_NE(parse_error("t=5 fault reel_jam 0 for -3\n").find("faults.ves:1:"), std::string::npos);
   EXPECT_NE(parse_error("t=5 fault reel_jam 0 for 1:75:00\n").find("below 60"), std::string::npos);
+  // A cut cannot clear.
+  EXPECT_NE(parse_error("t=5 fault tether_cut 0 100 for 60\n")
+                .find("faults.ves:1: fault tether_cut cannot clear (the damage is permanent)"),
+            std::string::npos);
+  EXPECT_EQ(parse_error("t=5 fault tether_cut 0 100\nt=6 fault gun_off for 0:01:00\n"), "");
   // Every bad line is reported.
   const std::string both = parse_error("t=5 fault reel_jam x\nt=6 fault nope 1\n");
   EXPECT_NE(both.find("faults.ves:1:"), std::string::npos);

@@ -141,6 +141,17 @@ foreach(scenario string lua omni lockstep signal errors config)
 endforeach()
 list(APPEND ves_system_domains 209)
 
+# Scripted faults through sim_node (fault_system.sh, docs/faults.md); domain ids 110..111.
+set(ves_fault_domain 110)
+foreach(scenario lockstep checkpoint)
+  add_test(NAME system_faults_${scenario}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fault_system.sh ${scenario}
+                   $<TARGET_FILE:sim_node> $<TARGET_FILE:flight_node> ${ves_fault_domain})
+  set_tests_properties(system_faults_${scenario} PROPERTIES LABELS system TIMEOUT 300)
+  list(APPEND ves_system_domains ${ves_fault_domain})
+  math(EXPR ves_fault_domain "${ves_fault_domain} + 1")
+endforeach()
+
 set(ves_system_domains_unique ${ves_system_domains})
 list(REMOVE_DUPLICATES ves_system_domains_unique)
 list(LENGTH ves_system_domains ves_n_domains)

@@ -28,6 +28,7 @@
 #include "physics/electric/coulomb_repulsion.hpp"
 #include "physics/electric/electron_gun.hpp"
 #include "physics/electric/tether_circuit.hpp"
+#include "physics/string/hardware_faults.hpp"
 #include "physics/string/planet_environment.hpp"
 #include "physics/string/reel.hpp"
 #include "physics/string/spacecraft_inertia.hpp"
@@ -70,6 +71,9 @@ struct StringRigState {
   std::vector<double> potential_V;    // per node (hook for the electric model)
   std::vector<double> length_m;       // deployed (unstretched) length per string
   std::vector<char> root_attached;    // per string: 0 after a cut at the root
+  // Per node j: the share of EA segment j..j+1 still has (1 intact; lower after a Hoytether
+  // strand break; 0 once the segment is cut: then no tension crosses it).
+  std::vector<double> segment_ea_factor;
   // Points (spacecraft, Remote Units, extra tips).
   std::vector<Vec3> point_r, point_v, point_f;
   std::vector<double> point_base_mass_kg;
@@ -189,11 +193,35 @@ class StringRig {
   int set_thrust_vector(int w, const Vec3& F_N);
   int set_additional_force(double dFds_N_per_m);
   int cut_tether(int w);  // sever main tether w at its root
-
+  // Severs main tether w at the grid node nearest to arc length s_m from the root (a node
+  // 1..n-3; the last segment is cut by lose_remote_unit): the outer part flies off with its
+  // Remote Unit, the inner part stays on the reel, which stops and refuses commands
+  // (kUnavailable: one grid per tether cannot reel a broken string). s_m <= 0 is cut_tether.
+  // Mass and momentum are conserved (no node moves or changes mass). Returns kOk, kBadIndex,
+  // kUnavailable (already cut) or kInvalid (s_m not finite or beyond the tip).
+  int cut_tether_at(int w, double s_m);
+  // Remote Unit w breaks off its tether (the last segment is cut): the tether end is free,
+  // the Remote Unit's mass leaves with it; the camera no longer finds it (tip direction
+  // kUnavailable). Same codes as cut_tether_at.
+  int lose_remote_unit(int w);
+  // The arc length from the root of tether w's cut [m] (its remaining length): 0 for a root
+  // cut, NaN when it is not cut.
+  double cut_position_m(int w) const;
+  bool remote_unit_lost(int w) const;
+  // Scales the EA of every intact segment of tether w by factor (0, 1] (a strand break).
+  int scale_tether_ea(int w, double factor);
   // ---- hardware faults (docs/faults.md; set by sim_node's fault schedule, not in the state:
   // it sets them again after a restore). kOk, or kBadIndex for w outside 0..Nw-1. ----
   // The main reel of tether w (Reel::set_fault; `restoring`: after restore_state).
   int set_reel_fault(int w, const ReelFault& fault, bool restoring = false);
+  // Gun, potentiometer and thruster faults (vectors: empty or one per tether; else
+  // std::invalid_argument). The circuits are solved again at the next step unless `restoring`.
+  void set_hardware_faults(const HardwareFaults& faults, bool restoring = false);
+  const HardwareFaults& hardware_faults() const { return faults_; }
+  // What the faulty hardware really does with the commands: the gun's beam (I, V) and the
+  // potentiometer resistance of tether w (+inf when open) [A, V, Ohm].
+  void effective_gun(double& I_A, double& V_V) const;
+  double effective_resistance(int w) const;
 
   // ---- electrodynamics (Table 2). Commands take effect at the next step (or update_electrics).
   // set_gun_CV: clamps (I, V) to the gun limits (electron_gun.hpp), stores and returns the
@@ -291,6 +319,8 @@ class StringRig {
 
   // ---- string_rig_commands.cpp ----
   int reel_index(StringKind kind, int w) const;
+  int cut_segment(int w) const;  // the first cut segment of main string w, -1 if none
+  int cut_segment_at(int w, int j);
 
   StringRigParams params_;
   std::shared_ptr<const WindProvider> wind_;
@@ -346,6 +376,7 @@ class StringRig {
   std::vector<TetherPolyline> coulomb_lines_;  // per main tether
   std::vector<TetherPolyline> coulomb_subset_;
   std::vector<Vec3> coulomb_out_;
+  HardwareFaults faults_;          // set by set_hardware_faults (not part of the state)
   Mat3 gg_tensor_ = Mat3::Zero();  // gravity-gradient tensor at the force time [1/s^2]
   Vec3 gg_cm_ = Vec3::Zero();      // centre of mass at the force time (floating origin) [m]
 };

@@ -44,6 +44,7 @@ int StringRig::extra_string(int w) const {
 int StringRig::get_tether_tip_direction(int w, Vec3& unit) const {
   unit.setZero();
   if (w < 0 || w >= params_.Nw) return command_code::kBadIndex;
+  if (remote_unit_lost(w)) return command_code::kUnavailable;
   unit = unit_or_zero(state_.point_r[size_t(1 + w)] - state_.point_r[0]);
   return command_code::kOk;
 }
@@ -82,6 +83,9 @@ double remaining_of(const std::vector<Reel>& reels, int r) {
 }  // namespace
 
 double StringRig::get_tether_outlet_length(int w) const {
+  // Cut beyond the root: what is still out is the inner part.
+  if (w >= 0 && w < params_.Nw && state_.root_attached[size_t(w)] && cut_segment(w) >= 0)
+    return cut_position_m(w);
   return outlet_of(state_.reels, reel_index(StringKind::kMain, w));
 }
 double StringRig::get_tether_remaining_length(int w) const {
@@ -124,7 +128,71 @@ int StringRig::get_reel_status(int w) const {
                : static_cast<int>(state_.reels[size_t(r)].state().status);
 }
 bool StringRig::tether_cut(int w) const {
-  return w >= 0 && w < params_.Nw && !state_.root_attached[size_t(w)];
+  return w >= 0 && w < params_.Nw && (!state_.root_attached[size_t(w)] || cut_segment(w) >= 0);
+}
+
+int StringRig::cut_segment(int w) const {
+  const StringInfo& si = strings_[size_t(w)];
+  for (int j = 0; j + 1 < si.n_nodes; ++j)
+    if (state_.segment_ea_factor[size_t(si.first_node + j)] == 0.0) return j;
+  return -1;
+}
+
+double StringRig::cut_position_m(int w) const {
+  if (w < 0 || w >= params_.Nw) return kNaN;
+  if (!state_.root_attached[size_t(w)]) return 0.0;
+  const int j = cut_segment(w);
+  if (j < 0) return kNaN;
+  return state_.length_m[size_t(w)] * j / (strings_[size_t(w)].n_nodes - 1);
+}
+
+bool StringRig::remote_unit_lost(int w) const {
+  return w >= 0 && w < params_.Nw && cut_segment(w) == strings_[size_t(w)].n_nodes - 2;
+}
+
+int StringRig::cut_segment_at(int w, int j) {
+  if (tether_cut(w)) return command_code::kUnavailable;
+  const StringInfo& si = strings_[size_t(w)];
+  const size_t i = size_t(si.first_node + j);
+  state_.segment_ea_factor[i] = 0.0;
+  // The stored forces (used by the next half kick) still hold the segment's tension: take it
+  // out of both ends, so that no impulse crosses the cut (as cut_tether does at the root).
+  const Vec3 d(state_.x[i + 1] - state_.x[i], state_.y[i + 1] - state_.y[i],
+               state_.z[i + 1] - state_.z[i]);
+  const Vec3 g = d.norm() > 0.0 ? Vec3(state_.tension_N[i] / d.norm() * d) : Vec3::Zero();
+  state_.fx[i] -= g.x(), state_.fy[i] -= g.y(), state_.fz[i] -= g.z();
+  state_.fx[i + 1] += g.x(), state_.fy[i + 1] += g.y(), state_.fz[i + 1] += g.z();
+  if (j + 2 == si.n_nodes) state_.point_f[size_t(si.tip_point)] += g;  // the tip is the point's
+  state_.tension_N[i] = 0.0;
+  state_.reels[size_t(strings_[size_t(w)].reel)].detach();
+  state_.electric_dirty = 1;  // the outer part leaves the circuit
+  return command_code::kOk;
+}
+
+int StringRig::cut_tether_at(int w, double s_m) {
+  if (w < 0 || w >= params_.Nw) return command_code::kBadIndex;
+  const StringInfo& si = strings_[size_t(w)];
+  const double l = state_.length_m[size_t(w)];
+  if (!std::isfinite(s_m) || s_m >= l) return command_code::kInvalid;
+  if (s_m <= 0.0) return cut_tether(w);
+  // The segment starting at the node nearest to s (node j lies at j l / (n - 1) from the root).
+  const double ds = l / (si.n_nodes - 1);
+  const int j = std::clamp(static_cast<int>(std::lround(s_m / ds)), 1, std::max(1, si.n_nodes - 3));
+  return cut_segment_at(w, j);
+}
+
+int StringRig::lose_remote_unit(int w) {
+  if (w < 0 || w >= params_.Nw) return command_code::kBadIndex;
+  return cut_segment_at(w, strings_[size_t(w)].n_nodes - 2);
+}
+
+int StringRig::scale_tether_ea(int w, double factor) {
+  if (w < 0 || w >= params_.Nw) return command_code::kBadIndex;
+  if (!(factor > 0.0 && factor <= 1.0)) return command_code::kInvalid;
+  const StringInfo& si = strings_[size_t(w)];
+  for (int j = 0; j + 1 < si.n_nodes; ++j)
+    state_.segment_ea_factor[size_t(si.first_node + j)] *= factor;
+  return command_code::kOk;
 }
 
 int StringRig::set_reel_speed(int w, double v, double t) {
@@ -228,9 +296,59 @@ int StringRig::set_string_potential(int s, const double* V, int n) {
   return command_code::kOk;
 }
 
+void StringRig::set_hardware_faults(const HardwareFaults& faults, bool restoring) {
+  const size_t nw = size_t(params_.Nw);
+  if ((!faults.potentiometer.empty() && faults.potentiometer.size() != nw) ||
+      (!faults.thruster.empty() && faults.thruster.size() != nw))
+    throw std::invalid_argument("StringRig::set_hardware_faults: need one entry per tether");
+  faults_ = faults;
+  if (!restoring) state_.electric_dirty = 1;
+}
+
+namespace {
+// The limits of a degraded gun.
+ElectronGunLimits degraded_gun(ElectronGunLimits l, const GunFault& f) {
+  l.max_current_A *= f.current_factor;
+  l.max_voltage_V *= f.voltage_factor;
+  l.max_power_W *= f.power_factor;
+  return l;
+}
+}  // namespace
+
+void StringRig::effective_gun(double& I_A, double& V_V) const {
+  const GunFault& f = faults_.gun;
+  if (f.off) {
+    I_A = V_V = 0.0;
+  } else if (f.stuck) {
+    I_A = f.stuck_current_A, V_V = f.stuck_voltage_V;
+  } else {
+    I_A = state_.gun_current_A, V_V = state_.gun_voltage_V;
+    if (f.current_factor != 1.0 || f.voltage_factor != 1.0 || f.power_factor != 1.0)
+      clamp_gun_command(degraded_gun(gun_limits_, f), &I_A, &V_V);
+  }
+}
+
+double StringRig::effective_resistance(int w) const {
+  if (w < 0 || w >= params_.Nw) return kNaN;
+  if (faults_.potentiometer.empty()) return state_.resistance_Ohm[size_t(w)];
+  const PotentiometerFault& f = faults_.potentiometer[size_t(w)];
+  switch (f.mode) {
+    case PotentiometerFaultMode::kOpen:
+      return std::numeric_limits<double>::infinity();
+    case PotentiometerFaultMode::kShort:
+      return 0.0;
+    case PotentiometerFaultMode::kStuck:
+      return f.stuck_Ohm;
+    default:
+      return state_.resistance_Ohm[size_t(w)];
+  }
+}
+
 int StringRig::set_gun_CV(double& I_A, double& V_V) {
   if (!std::isfinite(I_A) || !std::isfinite(V_V)) return command_code::kInvalid;
-  const int code = clamp_gun_command(gun_limits_, &I_A, &V_V);
+  // An off or stuck gun takes the command (its controller does not know); a degraded one
+  // clamps to its lower limits.
+  const int code = clamp_gun_command(degraded_gun(gun_limits_, faults_.gun), &I_A, &V_V);
   state_.gun_current_A = I_A;
   state_.gun_voltage_V = V_V;
   state_.electric_dirty = 1;
@@ -417,8 +535,7 @@ RigObservables StringRig::observables() const {
   o.sc_attitude = st.sc_attitude;
   o.sc_omega_rad_per_s = sc_inertia_.omega_world(st.sc_attitude, st.sc_angmom_Nms);
   o.sc_potential_V = st.sc_potential_V;
-  o.gun_current_A = st.gun_current_A;
-  o.gun_voltage_V = st.gun_voltage_V;
+  effective_gun(o.gun_current_A, o.gun_voltage_V);  // the beam as it is (faults included)
   o.plasma_density_m3 = wind_now_.density_m3;
   o.potdrop_V = st.potdrop_V;
   o.tether_current_A = st.tether_current_A;

@@ -143,27 +143,37 @@ void StringRig::solve_electrics(double t) {
   for (int w = 0; w < params_.Nw; ++w) {
     const StringInfo& si = strings_[size_t(w)];
     const size_t off = size_t(si.first_node);
-    if (!st.root_attached[size_t(w)]) {
+    const double R_Ohm = effective_resistance(w);
+    if (!st.root_attached[size_t(w)] || std::isinf(R_Ohm)) {
+      // Cut, or an open potentiometer: the tether floats near the plasma potential (taken as
+      // 0; a floating wire sits a few kT_e/e below it) and carries no current. The drop over
+      // an open potentiometer is the spacecraft potential (set after the solve).
       for (int k = 0; k < si.n_nodes; ++k) st.potential_V[off + size_t(k)] = 0.0;
       st.tether_current_A[size_t(w)] = 0.0;
       st.potdrop_V[size_t(w)] = 0.0;
       continue;
     }
+    // Cut beyond the root: only the inner part (nodes 0..j) is in the circuit; the outer part
+    // floats (potential 0, as a cut tether).
+    const int cut_j = cut_segment(w);
+    const int n_points = cut_j < 0 ? si.n_nodes : cut_j + 1;
+    for (int k = n_points; k < si.n_nodes; ++k) st.potential_V[off + size_t(k)] = 0.0;
     double* seg = circuit_segment_m_.data() + off;
     const double ds = st.length_m[size_t(w)] / (si.n_nodes - 1);
     for (int k = 0; k + 1 < si.n_nodes; ++k) seg[k] = ds;
     TetherCircuitInput& in = circuit_in_[size_t(n)];
-    in.n_points = si.n_nodes;
+    in.n_points = n_points;
     in.segment_length_m = seg;
     in.density_m3 = nullptr;
     in.uniform_density_m3 = density;
-    in.potentiometer_Ohm = st.resistance_Ohm[size_t(w)];
+    in.potentiometer_Ohm = R_Ohm;
     in.order = TetherOrder::kRootFirst;  // node 0 is the root
     circuit_voltage_[size_t(n)] = st.potential_V.data() + off;
     circuit_tether_[size_t(n)] = w;
     ++n;
   }
-  const GunCommand gun{st.gun_current_A, st.gun_voltage_V};
+  GunCommand gun;
+  effective_gun(gun.current_A, gun.voltage_V);
   const ChargeBalanceResult r =
       solve_charge_balance(circuit_in_.data(), n, electric_params_, gun_limits_, gun,
                            circuit_voltage_.data(), nullptr, circuit_out_.data());
@@ -175,6 +185,9 @@ void StringRig::solve_electrics(double t) {
     st.tether_current_A[size_t(w)] = circuit_out_[size_t(i)].root_current_A;
     st.potdrop_V[size_t(w)] = circuit_out_[size_t(i)].potentiometer_drop_V;
   }
+  for (int w = 0; w < params_.Nw; ++w)
+    if (st.root_attached[size_t(w)] && std::isinf(effective_resistance(w)))
+      st.potdrop_V[size_t(w)] = st.sc_potential_V;
   st.electric_dirty = 0;
   st.next_electric_s = t + params_.electric_dt;
 }

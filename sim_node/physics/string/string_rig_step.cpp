@@ -233,6 +233,7 @@ void StringRig::forces_string(int s) {
   double* fz = st.fz.data() + off;
   double* tension = st.tension_N.data() + off;
   const double* rest_factor = st.rest_factor.data() + off;
+  const double* ea_factor = st.segment_ea_factor.data() + off;
   const double ds = st.length_m[size_t(s)] / (n - 1);  // segment length in material [m]
   const double EA = si.EA_N, cd = si.damping_N_s_per_m;
   // Per segment: tension (elastic + damping, tethers cannot push) and the E-sail force of
@@ -258,7 +259,8 @@ void StringRig::forces_string(int s) {
     const double rate =
         (dx * (vx[j + 1] - vx[j]) + dy * (vy[j + 1] - vy[j]) + dz * (vz[j + 1] - vz[j])) * inv_len;
     const double taut = len > rest ? 1.0 : 0.0;
-    const double T = taut * std::max(0.0, EA * (len / rest - 1.0) + cd * rate);
+    // A strand break lowers EA and the damping with it; a cut segment carries nothing.
+    const double T = ea_factor[j] * taut * std::max(0.0, EA * (len / rest - 1.0) + cd * rate);
     tension[j] = T;
     const double g = T * inv_len;
     gx[j] = g * dx, gy[j] = g * dy, gz[j] = g * dz;
@@ -360,10 +362,14 @@ void StringRig::points_forces() {
   // Remote Unit thrusters.
   for (int w = 0; w < params_.Nw; ++w) {
     Vec3 F = st.thrust_vector_N[size_t(w)];
-    if (st.thrust_scalar_mode[size_t(w)]) {
+    const ThrusterFault* fault = faults_.thruster.empty() ? nullptr : &faults_.thruster[size_t(w)];
+    if (st.thrust_scalar_mode[size_t(w)] || (fault && fault->stuck_on)) {
       const Vec3 d = unit_or_zero(st.point_r[size_t(1 + w)] - st.point_r[0]);
-      F = st.thrust_scalar_N[size_t(w)] * unit_or_zero(spin_axis_now_.cross(d));
+      const double F_N =
+          fault && fault->stuck_on ? fault->stuck_thrust_N : st.thrust_scalar_N[size_t(w)];
+      F = F_N * unit_or_zero(spin_axis_now_.cross(d));
     }
+    if (fault && !fault->stuck_on) F = fault->off ? Vec3::Zero() : Vec3(fault->thrust_factor * F);
     st.point_f[size_t(1 + w)] += F;
     thrust += F;
     external += F;

@@ -142,6 +142,7 @@ void StringRig::initial_state() {
                   &st.tension_N})
     v->assign(n_nodes, 0.0);
   st.rest_factor.assign(n_nodes, 1.0);
+  st.segment_ea_factor.assign(n_nodes, 1.0);
   st.temperature_K.assign(n_nodes, p.thermal_T_ref);
   st.potential_V.assign(n_nodes, 0.0);
   for (auto* v : {&st.coulomb_fx, &st.coulomb_fy, &st.coulomb_fz}) v->assign(n_nodes, 0.0);
@@ -343,6 +344,7 @@ void StringRig::restore_state(const StringRigState& s) {
       s.temperature_K.size() != c.temperature_K.size() ||
       s.potential_V.size() != c.potential_V.size() ||
       s.root_attached.size() != c.root_attached.size() ||
+      s.segment_ea_factor.size() != c.segment_ea_factor.size() ||
       s.resistance_Ohm.size() != c.resistance_Ohm.size() ||
       s.tether_current_A.size() != c.tether_current_A.size() ||
       s.potdrop_V.size() != c.potdrop_V.size() || s.coulomb_fx.size() != c.coulomb_fx.size() ||

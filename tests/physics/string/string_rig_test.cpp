@@ -332,6 +332,77 @@ TEST(StringRig, CutTetherFliesOffOrIsHeldByAuxtethers) {
   EXPECT_LT((held.total_momentum() - Ph).norm(), 1e-12);
 }
 
+// A cut at arc length s (fault tether_cut W S): the remaining length is the grid node's arc
+// length, mass and momentum are conserved at the cut and after it, the outer part with its
+// Remote Unit flies off with its own momentum (no external force acts on it), the inner part
+// stays on the stopped reel.
+TEST(StringRig, CutAtArcLengthConservesMassAndMomentum) {
+  StringRigParams p = small_rig_params();
+  p.Nw = 4;
+  StringRig rig(p);
+  rig.advance_to(50.0);
+  const StringInfo& si = rig.string_info(1);
+  const double ds = rig.state().length_m[1] / (si.n_nodes - 1);
+  const double mass0 = rig.total_mass();
+  const Vec3 P0 = rig.total_momentum();
+  // The outer part: nodes j+1 .. n-2 and the Remote Unit (point 2) with the tip node's cell.
+  const int j = 4;
+  const auto outer_momentum = [&]() {
+    Vec3 P = rig.point_mass(2) * rig.point_velocity(2);
+    for (int k = j + 1; k < si.n_nodes - 1; ++k)
+      P += rig.state().mass_kg[size_t(si.first_node + k)] * rig.node_velocity(1, k);
+    return P;
+  };
+  EXPECT_EQ(rig.cut_tether_at(1, 1e9), command_code::kInvalid);  // beyond the tip
+  EXPECT_EQ(rig.cut_tether_at(1, std::nan("")), command_code::kInvalid);
+  ASSERT_EQ(rig.cut_tether_at(1, (j + 0.3) * ds), command_code::kOk);  // nearest node: j
+  EXPECT_EQ(rig.cut_tether_at(1, 500.0), command_code::kUnavailable);
+  EXPECT_TRUE(rig.tether_cut(1));
+  EXPECT_DOUBLE_EQ(rig.cut_position_m(1), j * ds);
+  EXPECT_DOUBLE_EQ(rig.get_tether_outlet_length(1), j * ds);
+  EXPECT_EQ(rig.set_reel_speed(1, 0.05, 0.0), command_code::kUnavailable);
+  EXPECT_EQ(rig.total_mass(), mass0);
+  EXPECT_EQ(rig.total_momentum(), P0);  // nothing moved at the cut
+  const Vec3 P_outer = outer_momentum();
+  rig.advance_to(250.0);
+  EXPECT_LT((rig.total_momentum() - P0).norm(), 1e-12 * (1.0 + P0.norm()));
+  EXPECT_NEAR(rig.total_mass(), mass0, 1e-12 * mass0);
+  // The free part's momentum changes only by round-off: it is cut off from the rest.
+  EXPECT_LT((outer_momentum() - P_outer).norm(), 1e-9 * P_outer.norm() + 1e-12);
+  EXPECT_EQ(rig.state().tension_N[size_t(si.first_node + j)], 0.0);
+  // The Remote Unit flies away.
+  EXPECT_GT((rig.point_position(2) - rig.point_position(0)).norm(), 2000.0 + 500.0);
+}
+
+TEST(StringRig, LostRemoteUnitAndStrandBreak) {
+  StringRigParams p = small_rig_params();
+  StringRig rig(p);
+  rig.advance_to(20.0);
+  const double tension0 = rig.get_tension(0);
+  Vec3 u;
+  ASSERT_EQ(rig.lose_remote_unit(0), command_code::kOk);
+  EXPECT_TRUE(rig.remote_unit_lost(0));
+  EXPECT_EQ(rig.get_tether_tip_direction(0, u), command_code::kUnavailable);
+  rig.advance_to(200.0);
+  // Without the Remote Unit's centrifugal pull the root tension falls to the tether's own.
+  EXPECT_LT(rig.get_tension(0), 0.8 * tension0);
+  // A strand break halving EA halves every tension at the same stretch (one short step after
+  // the break, from the same state).
+  StringRig a(p), b(p);
+  a.advance_to(100.0);
+  b.restore_state(a.state());
+  ASSERT_EQ(b.scale_tether_ea(1, 0.5), command_code::kOk);
+  EXPECT_EQ(b.scale_tether_ea(1, 0.0), command_code::kInvalid);
+  a.step(1e-3);
+  b.step(1e-3);
+  const StringInfo& si = a.string_info(1);
+  for (int k = 0; k + 1 < si.n_nodes; ++k) {
+    const size_t i = size_t(si.first_node + k);
+    EXPECT_NEAR(b.state().tension_N[i] / a.state().tension_N[i], 0.5, 1e-3) << k;
+  }
+  EXPECT_EQ(b.get_tension(0), a.get_tension(0));  // the other tethers are intact
+}
+
 TEST(StringRig, TemperatureSetsTheRestLength) {
   StringRigParams p = small_rig_params();
   p.spinperiod = 1e12;  // practically no spin: no tension
