@@ -96,6 +96,16 @@ StringSimulation::StringSimulation(const io::SimOptions& options, bool write_out
                             options.eventfile != io::find_option("eventfile")->default_text),
       io::parse_key_option(options.key));
   script_.check_tether_indices(options.Nw);
+  fault_effects_ = std::make_unique<StringFaultEffects>(
+      *rig_, [this](const std::string& kind, const std::string& text, const std::string& source) {
+        record_event(kind, text, source);
+      });
+  for (const io::Event& e : script_.events()) {
+    if (e.kind != io::EventKind::kFault) continue;
+    const std::string why = fault_effects_->check(e.fault);
+    if (!why.empty())
+      throw io::EventScriptError(e.file, e.line, "fault " + e.fault.command_text() + ": " + why);
+  }
 
   if (write_outputs) {
     const int nw = options.Nw;
@@ -126,8 +136,8 @@ StringSimulation::StringSimulation(const io::SimOptions& options, bool write_out
         scalar("sw_vy", "m/s", "solar wind velocity y"),
         scalar("sw_vz", "m/s", "solar wind velocity z"),
         scalar("sw_filled", "1", "1 where the solar wind value is gap-filled or synthetic"),
-        scalar("gun_current", "A", "electron gun current set"),
-        scalar("gun_voltage", "V", "electron gun voltage set"),
+        scalar("gun_current", "A", "electron gun beam current (as set; faults included)"),
+        scalar("gun_voltage", "V", "electron gun beam voltage (as set; faults included)"),
         scalar("sc_potential", "V", "spacecraft potential from the charge balance"),
         scalar("plasma_density", "m-3", "plasma density used by the electric model"),
         scalar("sc_q_s", "1", "spacecraft attitude quaternion  scalar part from body to frame"),
@@ -146,7 +156,7 @@ StringSimulation::StringSimulation(const io::SimOptions& options, bool write_out
         per("reel_speed", "m/s", "reel outlet speed"),
         per("reel_mode", "1",
             "reel mode of Table 2: 1 steady 2 moving 3 speed command 4 length command"),
-        per("potentiometer", "Ohm", "potentiometer resistance set"),
+        per("potentiometer", "Ohm", "potentiometer resistance in effect (inf: open fault)"),
         per("potdrop", "V", "potential drop over the potentiometer"),
         per("tether_current", "A", "electron current collected by the tether at its root"),
         per("temperature_mean", "K", "mean wire temperature of the tether"),
@@ -200,6 +210,8 @@ void StringSimulation::save_checkpoint(io::StateFileWriter& w) {
   w.put_doubles("sim.thrust_history", history, {thrust_history_.size(), 3});
   w.put_string("sim.solar_wind", wind_->description());
   put_rig_state(w, rig_->state());
+  faults_.save_checkpoint(w);
+  fault_effects_->save_checkpoint(w);
 }
 
 void StringSimulation::restore_checkpoint(const io::StateFileReader& r) {
@@ -218,6 +230,9 @@ void StringSimulation::restore_checkpoint(const io::StateFileReader& r) {
   StringRigState state = rig_->state();
   get_rig_state(r, state);
   rig_->restore_state(state);
+  faults_.restore_checkpoint(r);
+  fault_effects_->restore_checkpoint(r);
+  fault_effects_->restore_active_faults(faults_.active());
   const std::vector<double> times = r.get_doubles("sim.output_times", {2});
   next_output_s_ = times[0];
   last_record_s_ = times[1];
@@ -274,8 +289,10 @@ SensorsData StringSimulation::sensors(std::uint64_t tick) {
     t.root_tension_N = noisy(rig_->get_tension(w), options_.sensor_noise);
     t.potdrop_V = noisy(rig_->get_potdrop(w), options_.sensor_noise);
     t.reel_mode = rig_->get_reel_mode(w);
-    t.outlet_length_m = rig_->get_tether_outlet_length(w);
-    t.remaining_length_m = rig_->get_tether_remaining_length(w);
+    // The reel encoder's reading: the truth plus the slip of reel_slip faults.
+    const double slip_m = fault_effects_->reel_slip_m(w, s.time_s, faults_.active());
+    t.outlet_length_m = rig_->get_tether_outlet_length(w) + slip_m;
+    t.remaining_length_m = rig_->get_tether_remaining_length(w) - slip_m;
     t.reel_command_timeremain_s = rig_->get_reel_command_timeremain(w);
     if (options_.extratethers) {
       t.extra_outlet_length_m = rig_->get_extratether_outlet_length(w);
@@ -295,7 +312,7 @@ SensorsData StringSimulation::sensors(std::uint64_t tick) {
   s.damping_mode_requested = requests_.damping_mode;
   s.turning_mode_requested = requests_.turning_mode;
   s.inclined_thrust_maximisation_requested = requests_.inclined_thrust_maximisation;
-  s.tether0_cut = requests_.tether0_cut;
+  s.tether0_cut = requests_.tether0_cut || rig_->tether_cut(0);  // a key, an event or a fault
   return s;
 }
 
@@ -440,6 +457,17 @@ void StringSimulation::apply_command_event(const io::Event& e) {
 
 bool StringSimulation::handle_due_events(double t_s) {
   bool go_on = true;
+  // Faults whose duration is over clear first, then the script's events of this tick.
+  if (faults_.next_clear_s() <= t_s) {
+    write_pending_record();
+    faults_.clear_due(rig_->get_time(), *fault_effects_, events_);
+  }
+  if (std::any_of(faults_.active().begin(), faults_.active().end(), [](const ActiveFault& a) {
+        return a.fault.kind == io::FaultKind::kTetherStrandBreak;
+      })) {
+    write_pending_record();  // an overload may cut a tether now
+    fault_effects_->check_overloads(faults_.active());
+  }
   const io::EventScript::Range due = script_.pop_due(t_s);
   if (!due.empty()) write_pending_record();
   for (const io::Event& e : due) {
@@ -449,14 +477,16 @@ bool StringSimulation::handle_due_events(double t_s) {
         handle_key(e.text, e.where());
         break;
       case io::EventKind::kCutTether: {
-        const int code = rig_->cut_tether(e.tether);
-        io::apply_request_event(e, requests_);
-        record_event(code == 0 ? "tether_cut" : "rejected",
-                     "tether " + std::to_string(e.tether) +
-                         (code == 0 ? " cut at its root" : " was already cut"),
-                     e.where());
+        // The root cut of the fault catalogue: `cut_tether W` is `fault tether_cut W 0`.
+        io::Fault cut;
+        cut.kind = io::FaultKind::kTetherCut;
+        cut.target[0] = e.tether;
+        faults_.start(cut, rig_->get_time(), e.where(), *fault_effects_, events_);
         break;
       }
+      case io::EventKind::kFault:
+        faults_.start(e.fault, rig_->get_time(), e.where(), *fault_effects_, events_);
+        break;
       case io::EventKind::kStop:
         go_on = false;
         break;
@@ -519,7 +549,7 @@ void StringSimulation::write_record() {
                                                     ob.reel_speed_m_per_s.begin() + long(nw)));
   for (std::size_t i = 0; i < nw; ++i) buf[i] = ob.reel_mode[i];
   w.set(w.column("reel_mode"), buf);
-  for (std::size_t i = 0; i < nw; ++i) buf[i] = rig_->get_resistance(static_cast<int>(i));
+  for (std::size_t i = 0; i < nw; ++i) buf[i] = rig_->effective_resistance(static_cast<int>(i));
   w.set(w.column("potentiometer"), buf);
   w.set(w.column("potdrop"), ob.potdrop_V);
   w.set(w.column("tether_current"), ob.tether_current_A);

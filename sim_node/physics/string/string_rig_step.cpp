@@ -34,11 +34,11 @@ constexpr std::int64_t kRecentreEvery = 1024;  // steps between floating-origin 
 __attribute__((target_clones("avx2", "default"))) void segment_and_node_forces(
     int n, const double* __restrict x, const double* __restrict y, const double* __restrict z,
     const double* __restrict vx, const double* __restrict vy, const double* __restrict vz,
-    const double* __restrict rest_factor, const double* __restrict pot, double ds, double EA,
-    double cd, double K, double V1, double vwx, double vwy, double vwz, double* __restrict tension,
-    double* __restrict gx, double* __restrict gy, double* __restrict gz, double* __restrict ex,
-    double* __restrict ey, double* __restrict ez, double* __restrict fx, double* __restrict fy,
-    double* __restrict fz) {
+    const double* __restrict rest_factor, const double* __restrict ea_factor,
+    const double* __restrict pot, double ds, double EA, double cd, double K, double V1, double vwx,
+    double vwy, double vwz, double* __restrict tension, double* __restrict gx,
+    double* __restrict gy, double* __restrict gz, double* __restrict ex, double* __restrict ey,
+    double* __restrict ez, double* __restrict fx, double* __restrict fy, double* __restrict fz) {
   for (int j = 0; j + 1 < n; ++j) {
     const double dx = x[j + 1] - x[j], dy = y[j + 1] - y[j], dz = z[j + 1] - z[j];
     const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
@@ -47,7 +47,8 @@ __attribute__((target_clones("avx2", "default"))) void segment_and_node_forces(
     const double rate =
         (dx * (vx[j + 1] - vx[j]) + dy * (vy[j + 1] - vy[j]) + dz * (vz[j + 1] - vz[j])) * inv_len;
     const double taut = len > rest ? 1.0 : 0.0;
-    const double T = taut * std::max(0.0, EA * (len / rest - 1.0) + cd * rate);
+    // A strand break lowers EA and the damping with it; a cut segment carries nothing.
+    const double T = ea_factor[j] * taut * std::max(0.0, EA * (len / rest - 1.0) + cd * rate);
     tension[j] = T;
     const double g = T * inv_len;
     gx[j] = g * dx, gy[j] = g * dy, gz[j] = g * dz;
@@ -302,6 +303,7 @@ void StringRig::forces_string(int s) {
   double* fz = st.fz.data() + off;
   double* tension = st.tension_N.data() + off;
   const double* rest_factor = st.rest_factor.data() + off;
+  const double* ea_factor = st.segment_ea_factor.data() + off;
   const double ds = st.length_m[size_t(s)] / (n - 1);  // segment length in material [m]
   const double EA = si.EA_N, cd = si.damping_N_s_per_m;
   // Tension and E-sail forces per segment (to scratch) and per node: segment_and_node_forces.
@@ -315,8 +317,8 @@ void StringRig::forces_string(int s) {
   double* ey = seg_ey_.data() + off;
   double* ez = seg_ez_.data() + off;
   const double K = esail_coefficient_;
-  segment_and_node_forces(n, x, y, z, vx, vy, vz, rest_factor, pot, ds, EA, cd, K, esail_v1_, vwx,
-                          vwy, vwz, tension, gx, gy, gz, ex, ey, ez, fx, fy, fz);
+  segment_and_node_forces(n, x, y, z, vx, vy, vz, rest_factor, ea_factor, pot, ds, EA, cd, K,
+                          esail_v1_, vwx, vwy, vwz, tension, gx, gy, gz, ex, ey, ez, fx, fy, fz);
   tension[n - 1] = 0.0;
   // E-sail thrust of the string: the segment sum in segment order, one accumulator per axis.
   double tx = 0.0, ty = 0.0, tz = 0.0;
@@ -401,10 +403,14 @@ void StringRig::points_forces() {
   // Remote Unit thrusters.
   for (int w = 0; w < params_.Nw; ++w) {
     Vec3 F = st.thrust_vector_N[size_t(w)];
-    if (st.thrust_scalar_mode[size_t(w)]) {
+    const ThrusterFault* fault = faults_.thruster.empty() ? nullptr : &faults_.thruster[size_t(w)];
+    if (st.thrust_scalar_mode[size_t(w)] || (fault && fault->stuck_on)) {
       const Vec3 d = unit_or_zero(st.point_r[size_t(1 + w)] - st.point_r[0]);
-      F = st.thrust_scalar_N[size_t(w)] * unit_or_zero(spin_axis_now_.cross(d));
+      const double F_N =
+          fault && fault->stuck_on ? fault->stuck_thrust_N : st.thrust_scalar_N[size_t(w)];
+      F = F_N * unit_or_zero(spin_axis_now_.cross(d));
     }
+    if (fault && !fault->stuck_on) F = fault->off ? Vec3::Zero() : Vec3(fault->thrust_factor * F);
     st.point_f[size_t(1 + w)] += F;
     thrust += F;
     external += F;
