@@ -9,9 +9,21 @@ option(VES_BUILD_TESTS "Build the test suite (GoogleTest)" ON)
 option(VES_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
 option(VES_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(VES_SANITIZE_CORE_ONLY "With VES_SANITIZE: build only the physics core and its tests" OFF)
+# libFuzzer harnesses of every parser of outside input (tests/fuzz, docs/fuzzing.md): needs
+# CC=clang CXX=clang++, builds only the libraries the harnesses link, under ASan+UBSan.
+option(VES_FUZZ "Build only the libFuzzer harnesses (clang; docs/fuzzing.md)" OFF)
 # flight_node alone (C99 + Fast DDS, no physics) for flight-like hardware: only idl/ and
 # flight_node/, only their dependencies looked for (docs/flight_api.md).
 option(VES_FLIGHT_ONLY "Build only flight_node: no physics, Lua, netCDF or GL needed" OFF)
+if(VES_FUZZ AND (VES_FLIGHT_ONLY OR VES_SANITIZE OR VES_SANITIZE_CORE_ONLY))
+  message(FATAL_ERROR "vesvision: VES_FUZZ builds its own sanitized tree; set VES_FLIGHT_ONLY, "
+                      "VES_SANITIZE and VES_SANITIZE_CORE_ONLY to OFF.")
+endif()
+if(VES_FUZZ)
+  # The harnesses are their own programs; no GoogleTest or Google Benchmark in this tree.
+  set(VES_BUILD_TESTS OFF CACHE BOOL "" FORCE)
+  set(VES_BENCHMARKS OFF CACHE BOOL "" FORCE)
+endif()
 if(VES_FLIGHT_ONLY AND VES_SANITIZE_CORE_ONLY)
   message(FATAL_ERROR "vesvision: VES_FLIGHT_ONLY and VES_SANITIZE_CORE_ONLY exclude each other "
                       "(the one builds no physics, the other only the physics); set one to OFF.")
@@ -39,7 +51,13 @@ endif()
 add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>)
 
 enable_testing()
-if(VES_FLIGHT_ONLY)
+if(VES_FUZZ)
+  include(VesFuzz)  # clang check and the sanitizer flags of every target below
+  add_subdirectory(sim_node)  # ves_io, ves_environment, ves_bodies
+  add_subdirectory(lua)       # ves_lua
+  add_subdirectory(idl)       # ves_idl (generated types) and dds_convert.cpp
+  add_subdirectory(tests/fuzz)
+elseif(VES_FLIGHT_ONLY)
   # The DDS type support + ves_dds, the flight API, the example algorithms, flight_node.
   add_subdirectory(idl)
   add_subdirectory(flight_node)

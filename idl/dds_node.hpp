@@ -23,6 +23,8 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "checked_type_support.hpp"
+
 namespace ves::dds {
 
 // Topic names (docs/cosimulation.md).
@@ -85,7 +87,7 @@ class Writer {
   Writer(Participant& participant, const std::string& topic_name, const std::string& profile)
       : participant_(participant) {
     auto* topic =
-        participant.topic(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
+        participant.topic(topic_name, eprosima::fastdds::dds::TypeSupport(new CheckedTypeSupport<PubSubType>()));
     writer_ = participant.publisher()->create_datawriter_with_profile(topic, profile);
     if (writer_ == nullptr)
       throw std::runtime_error("ves::dds::Writer: cannot create the writer of '" + topic_name +
@@ -125,7 +127,7 @@ class Reader {
   Reader(Participant& participant, const std::string& topic_name, const std::string& profile)
       : participant_(participant) {
     auto* topic =
-        participant.topic(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
+        participant.topic(topic_name, eprosima::fastdds::dds::TypeSupport(new CheckedTypeSupport<PubSubType>()));
     reader_ = participant.subscriber()->create_datareader_with_profile(topic, profile);
     if (reader_ == nullptr)
       throw std::runtime_error("ves::dds::Reader: cannot create the reader of '" + topic_name +
