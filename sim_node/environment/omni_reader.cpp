@@ -1,10 +1,12 @@
 // OMNI 1-minute readers (formats described in omni_reader.hpp).
 #include "environment/omni_reader.hpp"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <memory>
 #include <string_view>
@@ -18,6 +20,13 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kKm = 1.0e3;      // [m/km]
 constexpr double kPerCm3 = 1.0e6;  // [1/m^3 per 1/cm^3]
 
+// The size of a regular file [bytes]; the maximum for anything else (a pipe, an error).
+std::uintmax_t file_bytes(const std::string& path) {
+  std::error_code error;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, error);
+  return error ? std::numeric_limits<std::uintmax_t>::max() - 1 : bytes;
+}
+
 // Calls `on_line(line_view, line_number)` for every line of a file, reading it in chunks so that
 // a 158 MB yearly file never sits in memory whole.
 template <typename OnLine>
@@ -27,17 +36,19 @@ void for_each_line(const std::string& path, const char* what, OnLine&& on_line) 
   if (!file) {
     throw std::runtime_error(std::string(what) + ": cannot open '" + path + "'");
   }
-  constexpr std::size_t kChunk = 1 << 20;
+  // 1 MiB chunks; a smaller file gets a buffer of its own size.
+  const std::size_t chunk_bytes = static_cast<std::size_t>(
+      std::min<std::uintmax_t>(std::uintmax_t{1} << 20, file_bytes(path) + 1));
   std::string buffer;
-  std::string chunk(kChunk, '\0');
+  std::string chunk(chunk_bytes, '\0');
   long line_number = 0;
   for (;;) {
-    const std::size_t got = std::fread(chunk.data(), 1, kChunk, file.get());
+    const std::size_t got = std::fread(chunk.data(), 1, chunk_bytes, file.get());
     if (got == 0 && std::ferror(file.get())) {
       throw std::runtime_error(std::string(what) + ": read error in '" + path + "'");
     }
     buffer.append(chunk.data(), got);
-    const bool at_end = got < kChunk;
+    const bool at_end = got < chunk_bytes;
     std::size_t begin = 0;
     for (;;) {
       const std::size_t newline = buffer.find('\n', begin);
@@ -57,6 +68,14 @@ void for_each_line(const std::string& path, const char* what, OnLine&& on_line) 
       return;
     }
   }
+}
+
+// How many records to reserve for a file: `cap` (a year or a month of minutes) at most, and no
+// more than the file can hold at `min_record_bytes` a line (a small file reserves little).
+std::size_t records_to_reserve(const std::string& path, std::size_t min_record_bytes,
+                               std::size_t cap) {
+  return static_cast<std::size_t>(
+      std::min<std::uintmax_t>(cap, file_bytes(path) / min_record_bytes + 1));
 }
 
 bool is_blank(std::string_view text) {
@@ -133,7 +152,7 @@ T hro_field(std::string_view line, HroField field, const std::string& path, long
 
 std::vector<OmniRecord> read_omni_hro_file(const std::string& path) {
   std::vector<OmniRecord> records;
-  records.reserve(527040);  // one leap year of minutes
+  records.reserve(records_to_reserve(path, kHroRecordLength, 527040));  // a leap year of minutes
   for_each_line(path, "read_omni_hro_file", [&](std::string_view line, long line_number) {
     if (is_blank(line)) return;
     // Trailing blanks after the 299 characters are tolerated, anything else is not.
@@ -245,7 +264,8 @@ bool parse_timestamp(std::string_view text, std::int64_t& unix_minute) {
 
 std::vector<OmniRecord> read_omni_csv_file(const std::string& path) {
   std::vector<OmniRecord> records;
-  records.reserve(44640);  // one month of minutes
+  // A month of minutes; a record line has at least 20 characters ("YYYY-MM-DD HH:MM,S,N").
+  records.reserve(records_to_reserve(path, 20, 44640));
   std::vector<std::string_view> fields;
   std::size_t column_count = 0;
   int col_time = -1, col_speed = -1, col_density = -1, col_vx = -1, col_vy = -1, col_vz = -1;

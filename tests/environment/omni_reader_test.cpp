@@ -125,6 +125,27 @@ TEST(OmniReader, VectorIsConvertedFromGseToSunSpacecraftFrame) {
   EXPECT_NEAR(v.norm(), 450e3, 0.05);
 }
 
+// A small file reserves room for its own records, not a year of them (each read of a one-line
+// file allocated 25 MB before; found by tests/fuzz/omni_hro_fuzz, where it capped the fuzzer at
+// ~10 inputs/s). A file's last line without a newline is still read.
+TEST(OmniReader, SmallFilesReserveForTheirOwnSize) {
+  const auto dir = temp_dir("small");
+  const auto hro = dir / "omni_min2001.asc";
+  write_file(hro, hro_record(2001, 32, 5, 7, 450.0, -440.0, 30.0, -80.0, 6.5) + "\n" +
+                      hro_record(2001, 32, 5, 8, 451.0, -441.0, 30.0, -80.0, 6.5));
+  const std::vector<OmniRecord> hro_records = read_omni_hro_file(hro.string());
+  ASSERT_EQ(hro_records.size(), 2u);
+  EXPECT_EQ(hro_records[1].speed_m_s, 451e3);
+  EXPECT_LE(hro_records.capacity(), 3u);  // file size / 299 characters a record, + 1
+  const auto csv = dir / "omni.csv";
+  write_file(csv,
+             "timestamp,speed,proton_density\n2001-02-01 05:07,450,6.5\n2001-02-01 05:08,451,6.5");
+  const std::vector<OmniRecord> csv_records = read_omni_csv_file(csv.string());
+  ASSERT_EQ(csv_records.size(), 2u);
+  EXPECT_EQ(csv_records[1].speed_m_s, 451e3);
+  EXPECT_LE(csv_records.capacity(), 5u);  // file size / 20 characters a record, + 1
+}
+
 TEST(OmniReader, SeveralFilesMergeSortedWithOverlapsAndHoles) {
   const auto dir = temp_dir("merge");
   // File a: day 1, minutes 0-2; file b: minute 2 again (real density, fill speed) and 3;
