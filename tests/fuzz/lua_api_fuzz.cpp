@@ -15,6 +15,7 @@
 
 #include "fuzz_util.hpp"
 #include "model_runner.hpp"
+#include "physics/bodies/model_error.hpp"
 #include "vesvision_lua.hpp"
 
 namespace {

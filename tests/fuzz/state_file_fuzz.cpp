@@ -19,6 +19,7 @@
 #include "fuzz_util.hpp"
 #include "io/state_file.hpp"
 #include "physics/bodies/bodies_engine.hpp"
+#include "physics/bodies/model_error.hpp"
 
 namespace {
 
@@ -182,7 +183,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const std::string path = ves::fuzz::temp_path("state.nc");
   if (data[0] & 1) {
     ByteReader in(data + 1, size - 1);
-    write_structured(path, in);
+    try {
+      write_structured(path, in);
+    } catch (const ves::io::StateFileError&) {
+      return 0;  // the writer refused a value (a string with a NUL): nothing to read
+    }
   } else {
     ves::fuzz::write_bytes(path, data + 1, size - 1);
   }
