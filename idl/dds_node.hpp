@@ -86,8 +86,8 @@ class Writer {
  public:
   Writer(Participant& participant, const std::string& topic_name, const std::string& profile)
       : participant_(participant) {
-    auto* topic =
-        participant.topic(topic_name, eprosima::fastdds::dds::TypeSupport(new CheckedTypeSupport<PubSubType>()));
+    auto* topic = participant.topic(
+        topic_name, eprosima::fastdds::dds::TypeSupport(new CheckedTypeSupport<PubSubType>()));
     writer_ = participant.publisher()->create_datawriter_with_profile(topic, profile);
     if (writer_ == nullptr)
       throw std::runtime_error("ves::dds::Writer: cannot create the writer of '" + topic_name +
@@ -126,8 +126,8 @@ class Reader {
  public:
   Reader(Participant& participant, const std::string& topic_name, const std::string& profile)
       : participant_(participant) {
-    auto* topic =
-        participant.topic(topic_name, eprosima::fastdds::dds::TypeSupport(new CheckedTypeSupport<PubSubType>()));
+    auto* topic = participant.topic(
+        topic_name, eprosima::fastdds::dds::TypeSupport(new CheckedTypeSupport<PubSubType>()));
     reader_ = participant.subscriber()->create_datareader_with_profile(topic, profile);
     if (reader_ == nullptr)
       throw std::runtime_error("ves::dds::Reader: cannot create the reader of '" + topic_name +
