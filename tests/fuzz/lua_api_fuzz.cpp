@@ -50,6 +50,15 @@ const char* const kParams[] = {
 const char* const kBodyVars[] = {"b0", "b1", "b2", "b3"};
 const char* const kForceVars[] = {"f0", "f1", "f2"};
 
+// The vector-valued properties (the others are numbers).
+bool is_vector_property(const std::string& name) {
+  static const char* const kVectors[] = {
+      "boxsize", "rCM", "v", "omega", "rotateaxis", "rotateaxis2", "rotataeaxis2", "colour"};
+  for (const char* v : kVectors)
+    if (name == v) return true;
+  return false;
+}
+
 template <std::size_t N>
 const char* pick(ByteReader& in, const char* const (&list)[N]) {
   return list[in.pick(N)];
@@ -99,7 +108,7 @@ class ScriptGenerator {
         return properties(kBodyProps, depth + 1);
     }
   }
-  std::string number() { return in_.pick(4) ? pick(in_, kNumbers) : value(1); }
+  std::string number() { return in_.pick(8) ? pick(in_, kNumbers) : value(1); }
   // Mostly three numbers, sometimes the wrong count or kind, or a Vector.
   std::string vector(int depth) {
     const unsigned k = in_.pick(8);
@@ -112,17 +121,17 @@ class ScriptGenerator {
   template <std::size_t N>
   std::string properties(const char* const (&names)[N], int depth) {
     if (in_.pick(10) == 0) return value(depth + 1);
-    std::string s = "{";
+    // Bodies mostly get a mass, so that most scripts build a model that steps.
+    std::string s = names == kBodyProps && in_.pick(4) ? "{mass = " + number() + ", " : "{";
     const unsigned count = in_.pick(6);
     for (unsigned i = 0; i < count; ++i) {
       if (in_.pick(12) == 0) {
         s += "[1] = " + value(depth + 1) + ", ";  // a key that is not a name
         continue;
       }
-      const char* name = pick(in_, names);
-      const bool vec = std::string(name).find_first_of("CvmoaxiL") != std::string::npos &&
-                       std::string(name) != "mass" && std::string(name) != "r0dot";
-      s += std::string(name) + " = " + (vec && in_.pick(2) ? vector(depth + 1) : number()) + ", ";
+      const std::string name = pick(in_, names);
+      s += name + " = " + (is_vector_property(name) && in_.pick(8) ? vector(depth + 1) : number()) +
+           ", ";
     }
     return s + "}";
   }
