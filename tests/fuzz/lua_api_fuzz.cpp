@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
 #include <string>
 
@@ -225,8 +226,13 @@ class ScriptGenerator {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  // Scripts dump to DUMP, and to whatever a hostile argument names (vesDumpState(1e308) writes
+  // "1e+308"): the harness works in a scratch folder of its own, so that lands there.
   static const std::string dump = [] {
-    const std::string path = ves::fuzz::temp_path("lua_dump.nc");
+    const std::filesystem::path dir = ves::fuzz::temp_path("lua_cwd");
+    std::filesystem::create_directories(dir);
+    std::filesystem::current_path(dir);
+    const std::string path = (dir / "lua_dump.nc").string();
     ::setenv("VES_FUZZ_DUMP", path.c_str(), 1);
     return path;
   }();
