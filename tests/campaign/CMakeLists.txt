@@ -21,7 +21,8 @@ set(campaign_domains_resume 143 146)
 set(campaign_domains_failures 147 150)
 set(campaign_domains_cli 151 152)
 set(campaign_domains_lockstep 153 156)
-foreach(scenario local16 slurm16 resume failures lockstep cli)
+set(campaign_domains_lua 157 158)
+foreach(scenario local16 slurm16 resume failures lockstep lua cli)
   add_test(NAME campaign_system_${scenario}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_system.sh ${scenario}
                    $<TARGET_FILE:vescampaign> ${PROJECT_SOURCE_DIR}/scripts/slurm-local

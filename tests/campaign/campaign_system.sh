@@ -15,6 +15,8 @@
 #             solar wind data): both listed with their messages, the others finish; rerun.
 #   lockstep  2 runs side by side, each a sim_node + flight_node pair in lock-step on its own
 #             domain id and partition: the same time series as the in-process runs.
+#   lua       a campaign of a Lua bodies-engine model (tests/system/lua_keys_model.lua), tmax as
+#             the axis: both runs done with their own time series, final_time = tmax.
 #   cli       --help, command and option typos, campaign file errors (FILE:LINE, nearest
 #             name), the plan of the 16-run campaign.
 # Real solar wind: OMNI_DIR/2020/OMNI_HIGH_RES_1min_202001.csv (the shared data the tests use)
@@ -226,6 +228,35 @@ case $scenario in
     contains "flight_node --algorithm spin_control --domain_id $((d0 + 1)) --partition test_campaign_lockstep_$$_1" \
       field out_lockstep/summary.csv 1 command || fail "run 1's command has not its own flight_node"
     echo "PASS: lock-step pairs on their own domains and partitions, bitwise the in-process runs"
+    ;;
+
+  lua)
+    mkdir -p "$work/lua" && cd "$work/lua"
+    cat > lua.campaign <<CAMPAIGN
+# Written by tests/campaign/campaign_system.sh
+[campaign]
+name = lua
+output_dir = out_lua
+domain_ids = $d0-$d1
+partition = test_campaign_lua_$$
+algorithm = none
+keep = csv, events, log
+summary = final_time
+
+[base]
+model = $here/../system/lua_keys_model.lua
+dt_output = 1
+
+[vary]
+tmax = 20, 40
+CAMPAIGN
+    "$vc" run lua.campaign --workers 2 > run.log 2>&1 || { cat run.log; fail "the Lua campaign failed"; }
+    table=out_lua/summary.csv
+    [ "$(grep -c ',done,' "$table")" = 2 ] || { cat "$table"; fail "summary.csv has not 2 done rows"; }
+    [ "$(field "$table" 0 'final_time [s]')" = 20 ] || fail "run 0: final_time $(field "$table" 0 'final_time [s]')"
+    [ "$(field "$table" 1 'final_time [s]')" = 40 ] || fail "run 1: final_time $(field "$table" 1 'final_time [s]')"
+    contains 'box_r' head -1 out_lua/runs/0001/run.csv || fail "run 1 has no body output"
+    echo "PASS: a Lua model campaign, 2 runs"
     ;;
 
   cli)
