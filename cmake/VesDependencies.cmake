@@ -63,6 +63,14 @@ if(VES_BUILD_TESTS)
   find_package(GTest QUIET)
   ves_require(GTest_FOUND "GoogleTest" "libgtest-dev")
 endif()
+# The foreign flight computer of tests/interop (a flight node on Eclipse Cyclone DDS, its types
+# from idl/vesvision.idl by Cyclone's idlc): required with the tests, as install-deps installs it,
+# so the interoperability of the DDS interface is checked on every machine that runs the tests.
+if(VES_BUILD_TESTS AND NOT VES_FLIGHT_ONLY)
+  find_package(CycloneDDS QUIET)
+  ves_require(CycloneDDS_FOUND "Eclipse Cyclone DDS (CMake package CycloneDDS, idlc)"
+              "cyclonedds-dev")
+endif()
 # The benchmarks measure the physics: not part of a flight-only build.
 if(VES_BENCHMARKS AND NOT VES_FLIGHT_ONLY)
   find_package(benchmark QUIET)
