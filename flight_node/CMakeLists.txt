@@ -49,3 +49,31 @@ add_executable(flight_node src/flight_node_main.cpp)
 target_link_libraries(flight_node PRIVATE ves_flight_api ves_flight_node_options ves_dds)
 set_target_properties(flight_node PROPERTIES ENABLE_EXPORTS ON)
 ves_target_warnings(flight_node)
+
+# --- the flight SDK: `cmake --install` (docs/flight_api.md, "Build your own algorithm") -------
+# vesflight.h, flight_node, a CMake package (find_package(vesflight)), a pkg-config file and the
+# template algorithm to copy. An out-of-tree algorithm links no library: the programs export the
+# C API (ENABLE_EXPORTS) that a dlopen'ed algorithm resolves.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/include/vesflight.h ves_api_version_line
+     REGEX "^#define VES_FLIGHT_API_VERSION [0-9]+")
+string(REGEX REPLACE ".* ([0-9]+).*" "\\1" VES_FLIGHT_API_VERSION "${ves_api_version_line}")
+install(FILES include/vesflight.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS flight_node RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set(ves_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/vesflight)
+configure_package_config_file(sdk/vesflightConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/vesflightConfig.cmake INSTALL_DESTINATION ${ves_cmake_dir}
+  PATH_VARS CMAKE_INSTALL_INCLUDEDIR CMAKE_INSTALL_BINDIR)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/vesflightConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/vesflightConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/vesflightConfigVersion.cmake
+        DESTINATION ${ves_cmake_dir})
+# The pkg-config file finds the prefix relative to itself (${pcfiledir}), so it is relocatable.
+file(RELATIVE_PATH VES_PC_PREFIX_FROM_PCFILEDIR /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
+configure_file(sdk/vesflight.pc.in ${CMAKE_CURRENT_BINARY_DIR}/vesflight.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/vesflight.pc
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/examples/template_algorithm
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/vesflight)

@@ -44,6 +44,17 @@ extern "C" {
 /* Not available: no aux/extra tethers in this rig, or called outside the entry points. */
 #define VES_EUNAVAIL (-3)
 
+/* ---- API version ----------------------------------------------------------------------------
+ * The version of this API. An algorithm built as a shared library may export
+ *     int flight_api_version(void) { return VES_FLIGHT_API_VERSION; }
+ * (the template algorithm does): flight_node and sim_node then refuse, with a message naming
+ * both versions, a library built against another version of this header. Raised whenever a
+ * change of this header or of its semantics breaks algorithms built against the old one. */
+#define VES_FLIGHT_API_VERSION 1
+
+/* Optional in a shared library: returns VES_FLIGHT_API_VERSION of the header it was built with. */
+int flight_api_version(void);
+
 /* ---- entry points the user's algorithm defines ---------------------------------------------- */
 
 /* Called once, just before the first flight_step() of a run, with the first Sensors sample

@@ -1,9 +1,12 @@
 // Built-in algorithm table and the dlopen loader (algorithm_registry.hpp).
 #include "algorithm_registry.hpp"
 
+#include "vesflight.h"
+
 #include <dlfcn.h>
 
 #include <cstddef>
+#include <filesystem>
 #include <stdexcept>
 
 // The built-in copies of flight_node/algorithms/*.c are compiled with their entry points
@@ -65,6 +68,10 @@ Algorithm find_algorithm(const std::string& name_or_path) {
                                 name_or_path + "' (built in: " + known +
                                 "; or give a path to a shared library)");
   }
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(name_or_path, error))
+    throw std::invalid_argument("ves::flight::find_algorithm: algorithm library '" + name_or_path +
+                                "' does not exist (or is not a file)");
   void* handle = ::dlopen(name_or_path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) {
     const char* why = ::dlerror();
@@ -82,6 +89,19 @@ Algorithm find_algorithm(const std::string& name_or_path) {
     ::dlclose(handle);
     throw std::invalid_argument("ves::flight::find_algorithm: '" + name_or_path +
                                 "' does not export flight_step()");
+  }
+  // An algorithm that says which vesflight.h it was built against must match this one.
+  if (const auto version = symbol<int (*)(void)>(handle, "flight_api_version")) {
+    const int built_with = version();
+    if (built_with != VES_FLIGHT_API_VERSION) {
+      ::dlclose(handle);
+      throw std::invalid_argument("ves::flight::find_algorithm: '" + name_or_path +
+                                  "' was built against vesflight.h API "
+                                  "version " +
+                                  std::to_string(built_with) + ", this program has version " +
+                                  std::to_string(VES_FLIGHT_API_VERSION) +
+                                  "; rebuild it against this vesflight.h");
+    }
   }
   const std::string missing = missing_state_hook_functions(a);
   if (!missing.empty()) {

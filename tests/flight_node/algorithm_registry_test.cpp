@@ -1,6 +1,7 @@
 // The algorithm registry and the state hook: built-in algorithms come with their hooks, a
 // shared library's hook is found with dlsym, and a library exporting only part of it is refused
-// with a message naming the library and what is missing.
+// with a message naming the library and what is missing; so are a missing file, a library
+// without flight_step() and one built against another vesflight.h API version.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -8,6 +9,7 @@
 
 #include "algorithm_registry.hpp"
 #include "flight_runner.hpp"
+#include "vesflight.h"
 
 namespace {
 
@@ -46,6 +48,35 @@ TEST(AlgorithmRegistry, ALibraryWithPartOfTheHookIsRefused) {
     EXPECT_NE(why.find("flight_state_restore() missing"), std::string::npos) << why;
     EXPECT_EQ(why.find("flight_state_save() missing"), std::string::npos) << why;
   }
+}
+
+// The message find_algorithm throws for `path` (empty if it loads).
+std::string load_error(const std::string& path) {
+  try {
+    ves::flight::find_algorithm(path);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(AlgorithmRegistry, AMissingLibraryIsNamed) {
+  const std::string why = load_error("/nonexistent/libmine.so");
+  EXPECT_NE(why.find("'/nonexistent/libmine.so' does not exist"), std::string::npos) << why;
+}
+
+TEST(AlgorithmRegistry, ALibraryWithoutStepIsRefused) {
+  const std::string why = load_error(VES_TEST_WITHOUT_STEP);
+  EXPECT_NE(why.find("does not export flight_step()"), std::string::npos) << why;
+}
+
+TEST(AlgorithmRegistry, ALibraryOfAnotherApiVersionIsRefused) {
+  const std::string why = load_error(VES_TEST_WRONG_API_VERSION);
+  const std::string expected =
+      "built against vesflight.h API version " + std::to_string(VES_FLIGHT_API_VERSION + 1) +
+      ", this program has version " + std::to_string(VES_FLIGHT_API_VERSION);
+  EXPECT_NE(why.find(expected), std::string::npos) << why;
+  EXPECT_EQ(load_error(VES_TEST_STATE_HOOK_COMPLETE), "");  // this version: accepted
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
  * tests/flight_node/algorithm_registry_test.cpp) with a state hook: a step counter, saved and
  * restored. Built twice: complete, and with VES_TEST_WITHOUT_RESTORE, exporting
  * flight_state_size() and flight_state_save() only (an incomplete hook the registry refuses).
+ * With VES_TEST_API_VERSION it exports flight_api_version() returning that number; with
+ * VES_TEST_WITHOUT_STEP it has no flight_step() (both refused unless the version is this one).
  * It calls no C API function, so a test program that does not export the API can load it.
  */
 #include <string.h>
@@ -15,9 +17,17 @@ void flight_init(void) {
   steps = 0;
 }
 
+#ifndef VES_TEST_WITHOUT_STEP
 void flight_step(void) {
   ++steps;
 }
+#endif
+
+#ifdef VES_TEST_API_VERSION
+int flight_api_version(void) {
+  return VES_TEST_API_VERSION;
+}
+#endif
 
 size_t flight_state_size(void) {
   return sizeof steps;

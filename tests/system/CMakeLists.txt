@@ -141,6 +141,14 @@ foreach(scenario string lua omni lockstep signal errors config)
 endforeach()
 list(APPEND ves_system_domains 209)
 
+# The flight SDK (tests/flight_node/sdk_install_system.sh): cmake --install into a temporary
+# prefix, algorithms built out of tree against it and flown; domain 122 (120..121: tests/interop).
+add_test(NAME flight_sdk_install
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/flight_node/sdk_install_system.sh ${PROJECT_BINARY_DIR}
+                 $<TARGET_FILE:sim_node> ${PROJECT_SOURCE_DIR} 122)
+set_tests_properties(flight_sdk_install PROPERTIES LABELS system TIMEOUT 180)
+list(APPEND ves_system_domains 122)
+
 set(ves_system_domains_unique ${ves_system_domains})
 list(REMOVE_DUPLICATES ves_system_domains_unique)
 list(LENGTH ves_system_domains ves_n_domains)
