@@ -19,7 +19,8 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/ves_sdk_XXXXXX")
 . "$src/tests/system/system_test_lib.sh"
 prefix="$work/prefix"
 
-cmake --install "$build" --prefix "$prefix" >"$work/install.log" 2>&1 || fail "cmake --install failed"
+cmake --install "$build" --prefix "$prefix" >"$work/install.log" 2>&1 ||
+  fail "cmake --install failed"
 for f in bin/flight_node include/vesflight.h share/vesflight/template_algorithm/CMakeLists.txt; do
   [ -e "$prefix/$f" ] || fail "the install has no $f"
 done
@@ -51,7 +52,8 @@ sed 's/template_algorithm/spin_control/g' "$work/user/template/CMakeLists.txt" \
   >"$work/user/spin/CMakeLists.txt"
 cmake -S "$work/user/spin" -B "$work/user/spin/build" -DCMAKE_PREFIX_PATH="$prefix" \
   >"$work/cmake_spin.log" 2>&1 || fail "configuring spin_control against the SDK failed"
-cmake --build "$work/user/spin/build" >>"$work/cmake_spin.log" 2>&1 || fail "building spin_control failed"
+cmake --build "$work/user/spin/build" >>"$work/cmake_spin.log" 2>&1 ||
+  fail "building spin_control failed"
 lib_cmake="$work/user/spin/build/libspin_control.so"
 [ -f "$lib_cmake" ] || fail "no $lib_cmake"
 
@@ -77,7 +79,8 @@ pids+=("$flight_pid")
 timeout 90 "$sim" "${rig[@]}" --pacing lockstep --domain_id "$domain" --partition "$partition" \
   --output "$work/lockstep" >"$work/lockstep.log" 2>&1 || fail "lock-step sim_node exited $?"
 wait "$flight_pid" || fail "the installed flight_node exited $?"
-cmp "$work/builtin.csv" "$work/lockstep.csv" || fail "lock-step with the installed flight_node differs"
+cmp "$work/builtin.csv" "$work/lockstep.csv" ||
+  fail "lock-step with the installed flight_node differs"
 
 # The template (both builds) runs and sets the gun to the most the hardware allows: 40 kV
 # (gun_maxvoltage) and 0.01 A (gun_maxpower 400 W / 40 kV).

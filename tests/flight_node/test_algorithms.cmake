@@ -1,6 +1,7 @@
 # Test algorithms for tests/flight_node/algorithm_registry_test.cpp (shared libraries loaded with
 # dlopen): state_hook_algorithm.c with the complete state hook (and this API version), with
-# flight_state_restore() left out, built against another API version, and without flight_step(). Included after ves_add_tests(.../flight_node) by tests/CMakeLists.txt and, in a
+# flight_state_restore() left out, built against another API version, and without flight_step().
+# Included after ves_add_tests(.../flight_node) by tests/CMakeLists.txt and, in a
 # VES_FLIGHT_ONLY tree, by tests/flight_only/CMakeLists.txt.
 foreach(variant complete partial wrong_version no_step)
   add_library(ves_test_state_hook_${variant} MODULE

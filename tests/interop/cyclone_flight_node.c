@@ -26,8 +26,6 @@
 /* constant_voltage.c's requests */
 #define CV_GUN_VOLTAGE_V 20e3 /* [V] */
 #define CV_GUN_CURRENT_A 0.05 /* [A] */
-#define MAX_MESSAGE_BYTES 255 /* write_message's limit (idl/messages.hpp kMaxMessageBytes) */
-#define MAX_COMMANDS 1024     /* more than 2 * Nw + 2 for any rig sim_node accepts */
 
 static const char kUsage[] =
     "usage: cyclone_flight_node --domain N --partition NAME [--idle_timeout_s S]\n"
@@ -108,18 +106,37 @@ static void clamp_gun(const ves_idl_HardwareLimits* l, double* current_A, double
   *current_A = clamp_to(*current_A, 0.0, max_current_A > 0.0 ? max_current_A : 0.0);
 }
 
-/* One tick's answer under construction: commands in call order, as the C API appends them. */
+/* One tick's answer under construction: commands in call order, as the C API appends them.
+ * constant_voltage issues at most Nw + 2 commands in a tick (init: Nw resistances and a
+ * message; step: a message): start_answer() makes room for them. */
 struct answer {
   ves_idl_Actuators actuators;
-  ves_idl_Command commands[MAX_COMMANDS];
-  char texts[4][MAX_MESSAGE_BYTES + 1];
-  int n_texts;
+  ves_idl_Command* commands;
+  uint32_t capacity;
 };
 
+/* Empties *a for the answer to Sensors *s, with room for the commands of a rig of nw tethers. */
+static void start_answer(struct answer* a, const ves_idl_Sensors* s, int32_t nw) {
+  const uint32_t needed = (uint32_t)(nw > 0 ? nw : 0) + 2u;
+  if (needed > a->capacity) {
+    ves_idl_Command* grown = realloc(a->commands, needed * sizeof *grown);
+    if (grown == NULL) {
+      fprintf(stderr, "cyclone_flight_node: out of memory for %u commands\n", needed);
+      exit(1);
+    }
+    a->commands = grown;
+    a->capacity = needed;
+  }
+  memset(&a->actuators, 0, sizeof a->actuators);
+  a->actuators.commands._buffer = a->commands;
+  a->actuators.commands._maximum = a->capacity;
+  a->actuators.run_id = s->run_id;
+  a->actuators.tick = s->tick;
+  a->actuators.time_s = s->time_s;
+}
+
 static void append(struct answer* a, ves_idl_CommandKind kind, int32_t tether, double arg0) {
-  ves_idl_Command* c;
-  if (a->actuators.commands._length >= MAX_COMMANDS) return;
-  c = &a->commands[a->actuators.commands._length++];
+  ves_idl_Command* c = &a->commands[a->actuators.commands._length++];
   memset(c, 0, sizeof *c);
   c->kind = kind;
   c->tether = tether;
@@ -127,11 +144,10 @@ static void append(struct answer* a, ves_idl_CommandKind kind, int32_t tether, d
   c->text = (char*)"";
 }
 
+/* write_message(text) of a string literal (shorter than the 255-byte limit). */
 static void message(struct answer* a, const char* text) {
-  char* copy = a->texts[a->n_texts++ % 4];
-  snprintf(copy, MAX_MESSAGE_BYTES + 1, "%s", text);
   append(a, ves_idl_CMD_WRITE_MESSAGE, -1, 0.0);
-  a->commands[a->actuators.commands._length - 1].text = copy;
+  a->commands[a->actuators.commands._length - 1].text = (char*)text;
 }
 
 /* constant_voltage.c: flight_init() at the first tick of a run, then flight_step(). */
@@ -227,7 +243,7 @@ int main(int argc, char** argv) {
   uint64_t run_id = 0;
   int have_limits = 0;
   struct algorithm_state state = {0};
-  static struct answer answer;
+  struct answer answer = {0};
   dds_time_t last_sensors;
   unsigned long long ticks = 0;
   if (parsed == 1) {
@@ -315,13 +331,7 @@ int main(int argc, char** argv) {
         dds_sleepfor(DDS_MSECS(5));
         if (take_limits(limits_reader, &limits)) have_limits = 1;
       }
-      memset(&answer.actuators, 0, sizeof answer.actuators);
-      answer.actuators.commands._buffer = answer.commands;
-      answer.actuators.commands._maximum = MAX_COMMANDS;
-      answer.n_texts = 0;
-      answer.actuators.run_id = s->run_id;
-      answer.actuators.tick = s->tick;
-      answer.actuators.time_s = s->time_s;
+      start_answer(&answer, s, limits.nw);
       if (s->run_id != run_id) { /* a new run: flight_init() first, in the same tick */
         run_id = s->run_id;
         printf(
@@ -353,5 +363,6 @@ int main(int argc, char** argv) {
   dds_wait_for_acks(actuators_writer, DDS_SECS(1));
   printf("cyclone_flight_node: sim_node finished after %llu ticks\n", ticks);
   dds_delete(participant);
+  free(answer.commands);
   return 0;
 }

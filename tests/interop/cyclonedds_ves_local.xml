@@ -6,7 +6,8 @@
   over the UDP locators ves_local also offers (ves_shm, shared memory only, cannot work).
   ParticipantIndex auto with MaxAutoParticipantIndex 31: Fast DDS picks a participant id 0..31
   (its unicast discovery port 7410 + 250 domain + 2 id) and Cyclone must send its discovery to
-  every one of them. Use: CYCLONEDDS_URI=file://PATH/cyclonedds_ves_local.xml (docs/cosimulation.md).
+  every one of them.
+  Use: CYCLONEDDS_URI=file://PATH/cyclonedds_ves_local.xml (docs/cosimulation.md).
 -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain id="any">

@@ -14,7 +14,8 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/ves_plot_XXXXXX")
 . "$(cd "$(dirname "$0")" && pwd)/../system/system_test_lib.sh"
 
 mkdir -p "$work/run" "$work/bad"
-printf 't=600 request damping on\nt=1800 request turning +1\nt=3600 cut_tether 0\n' >"$work/modes.ves"
+printf 't=600 request damping on\nt=1800 request turning +1\nt=3600 cut_tether 0\n' \
+  >"$work/modes.ves"
 "$sim" --realsw=false --Nw 6 --Np 8 --L0init 2000 --reel_stored_init 1000 --dt_output 60 \
   --output_format csv --threads 1 --progress 0 --tmax 7200 --pacing free --algorithm spin_control \
   --eventfile "$work/modes.ves" --output "$work/run/flight" >"$work/sim.log" 2>&1 ||
@@ -22,7 +23,8 @@ printf 't=600 request damping on\nt=1800 request turning +1\nt=3600 cut_tether 0
 
 "$plot" --help | grep -q "usage: scripts/plot" || fail "--help"
 "$plot" "$work/run" --size 800,500 >"$work/plot.log" 2>&1 || fail "plot of the run folder failed"
-grep -q "3 mode changes marked" "$work/plot.log" || fail "not 3 mode changes: $(cat "$work/plot.log")"
+grep -q "3 mode changes marked" "$work/plot.log" ||
+  fail "not 3 mode changes: $(cat "$work/plot.log")"
 python3 - "$work/run/flight_plots" <<'PY' || fail "bad PNG output"
 import os, struct, sys, zlib
 names = ["sail_angle", "spin_period", "thrust", "tensions", "gun_voltage", "potdrops"]
