@@ -16,7 +16,6 @@
  *
  * Exit codes: 0 the sim finished, 1 an error (message on stderr), 2 a usage error.
  */
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -32,9 +31,11 @@
 static const char kUsage[] =
     "usage: cyclone_flight_node --domain N --partition NAME [--idle_timeout_s S]\n"
     "\n"
-    "A flight node on Eclipse Cyclone DDS flying " CFN_ALGORITHM
-    " against\n"
-    "sim_node --pacing lockstep (docs/cosimulation.md, \"Another DDS implementation\").\n"
+    "A flight node on Eclipse Cyclone DDS flying the algorithm\n"
+    "  " CFN_ALGORITHM
+    "\n"
+    "against sim_node --pacing lockstep with --dds_profile ves_local or ves_udp (not ves_shm:\n"
+    "Fast DDS's shared memory is its own); docs/cosimulation.md, \"Another DDS implementation\".\n"
     "The Cyclone configuration comes from CYCLONEDDS_URI (tests/interop/cyclonedds_*.xml:\n"
     "ParticipantIndex auto, MaxAutoParticipantIndex 31).\n"
     "\n"
@@ -91,7 +92,7 @@ static int parse_options(int argc, char** argv, struct options* o) {
   return 0;
 }
 
-/* The reader QoS of idl/vesvision_qos.xml: RELIABLE, TRANSIENT_LOCAL, KEEP_LAST depth and,
+/* The endpoint QoS of idl/vesvision_qos.xml: RELIABLE, TRANSIENT_LOCAL, KEEP_LAST depth and,
  * for the lock-step topics, AUTOMATIC liveliness with a 1 s lease. */
 static dds_qos_t* endpoint_qos(int32_t depth, int liveliness) {
   dds_qos_t* q = dds_create_qos();
