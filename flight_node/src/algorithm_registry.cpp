@@ -68,8 +68,11 @@ Algorithm find_algorithm(const std::string& name_or_path) {
                                 name_or_path + "' (built in: " + known +
                                 "; or give a path to a shared library)");
   }
+  // A path (with '/') must name a file; a bare "libx.so" is looked up by dlopen on the library
+  // search path (LD_LIBRARY_PATH, ...), and its error names it.
   std::error_code error;
-  if (!std::filesystem::is_regular_file(name_or_path, error))
+  if (name_or_path.find('/') != std::string::npos &&
+      !std::filesystem::is_regular_file(name_or_path, error))
     throw std::invalid_argument("ves::flight::find_algorithm: algorithm library '" + name_or_path +
                                 "' does not exist (or is not a file)");
   void* handle = ::dlopen(name_or_path.c_str(), RTLD_NOW | RTLD_LOCAL);
@@ -96,8 +99,7 @@ Algorithm find_algorithm(const std::string& name_or_path) {
     if (built_with != VES_FLIGHT_API_VERSION) {
       ::dlclose(handle);
       throw std::invalid_argument("ves::flight::find_algorithm: '" + name_or_path +
-                                  "' was built against vesflight.h API "
-                                  "version " +
+                                  "' was built against vesflight.h API version " +
                                   std::to_string(built_with) + ", this program has version " +
                                   std::to_string(VES_FLIGHT_API_VERSION) +
                                   "; rebuild it against this vesflight.h");
