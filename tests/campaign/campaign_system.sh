@@ -231,7 +231,7 @@ case $scenario in
     ;;
 
   lua)
-    mkdir -p "$work/lua" && cd "$work/lua"
+    rm -rf "$work/lua" && mkdir -p "$work/lua" && cd "$work/lua"
     cat > lua.campaign <<CAMPAIGN
 # Written by tests/campaign/campaign_system.sh
 [campaign]
@@ -253,9 +253,13 @@ CAMPAIGN
     "$vc" run lua.campaign --workers 2 > run.log 2>&1 || { cat run.log; fail "the Lua campaign failed"; }
     table=out_lua/summary.csv
     [ "$(grep -c ',done,' "$table")" = 2 ] || { cat "$table"; fail "summary.csv has not 2 done rows"; }
-    [ "$(field "$table" 0 'final_time [s]')" = 20 ] || fail "run 0: final_time $(field "$table" 0 'final_time [s]')"
-    [ "$(field "$table" 1 'final_time [s]')" = 40 ] || fail "run 1: final_time $(field "$table" 1 'final_time [s]')"
-    contains 'box_r' head -1 out_lua/runs/0001/run.csv || fail "run 1 has no body output"
+    for row in "0 20" "1 40"; do  # the model's clock sums dt = 0.1 s steps: equal to 1e-9
+      set -- $row
+      t=$(field "$table" "$1" 'final_time [s]')
+      python3 -c "import sys; sys.exit(abs(float('$t') - $2) > 1e-9)" ||
+        fail "run $1: final_time $t, expected $2"
+    done
+    contains 'body1_r' head -1 out_lua/runs/0001/run.csv || fail "run 1 has no body output"
     echo "PASS: a Lua model campaign, 2 runs"
     ;;
 
