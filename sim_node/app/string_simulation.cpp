@@ -518,7 +518,10 @@ void StringSimulation::write_record() {
   const Vec3 spin_axis = rig_->angular_momentum_cm().normalized();
   set3("spin_axis", spin_axis);
   w.set(w.column("sail_angle"), angle_deg(spin_axis, sw.velocity_m_s));
-  w.set(w.column("thrust_angle"), angle_deg(ob.thrust_N, sw.velocity_m_s));
+  // No direction for a thrust below 1 nN (the gun off: round-off only).
+  w.set(w.column("thrust_angle"), ob.thrust_N.norm() >= 1e-9
+                                      ? angle_deg(ob.thrust_N, sw.velocity_m_s)
+                                      : std::numeric_limits<double>::quiet_NaN());
   w.set(w.column("sw_density"), sw.density_m3);
   w.set(w.column("sw_vx"), sw.velocity_m_s.x());
   w.set(w.column("sw_vy"), sw.velocity_m_s.y());
