@@ -597,8 +597,11 @@ SceneData StringSimulation::scene(std::uint64_t tick) {
   sc.potdrops_V = ob.potdrop_V;
   sc.info = wind_->description();
   sc.window_title = "Virtual Electric Sail";
+  // The date of the wind only when it is real (OMNI) data; 0 tells viewers it has none.
   sc.solar_wind_epoch_s =
-      60.0 * static_cast<double>(solar_wind_start_minute(options_.yyyymmdd, options_.hhmm));
+      options_.realsw
+          ? 60.0 * static_cast<double>(solar_wind_start_minute(options_.yyyymmdd, options_.hhmm))
+          : 0.0;
   sc.message = message_;
   sc.record_frames = options_.record_frames;  // for viewers (docs/viewer.md)
   sc.fog = options_.fog;

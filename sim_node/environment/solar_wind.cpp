@@ -188,6 +188,23 @@ std::string resolve_omni_dir(const std::string& option) {
   return default_omni_dir();
 }
 
+// The data folder as the description names it: as given when relative, relative to the working
+// directory when inside it, else ".../<folder name>", so logs, output headers and the viewer's
+// info panel never carry another machine's absolute (often temporary) path.
+std::string omni_dir_label(const std::string& dir) {
+  namespace fs = std::filesystem;
+  const fs::path path = fs::path(dir).lexically_normal();
+  if (path.is_relative()) return path.string();
+  std::error_code error;
+  const fs::path cwd = fs::current_path(error);
+  if (!error) {
+    const fs::path relative = path.lexically_relative(cwd);
+    if (!relative.empty() && *relative.begin() != "..") return relative.string();
+  }
+  const fs::path name = path.has_filename() ? path.filename() : path.parent_path().filename();
+  return name.empty() ? path.string() : ".../" + name.string();
+}
+
 std::vector<std::string> omni_files_for_year(const std::string& dir, int year) {
   namespace fs = std::filesystem;
   std::vector<std::string> files;
@@ -254,7 +271,8 @@ std::unique_ptr<SolarWind> make_solar_wind(const SolarWindOptions& options) {
   GapFillOptions fill;
   fill.seed = options.seed;
   return std::make_unique<OmniSolarWind>(std::move(series), start, options.r_AU,
-                                         options.swangle_deg, fill, "OMNI files in " + dir);
+                                         options.swangle_deg, fill,
+                                         "OMNI files in " + omni_dir_label(dir));
 }
 
 }  // namespace ves

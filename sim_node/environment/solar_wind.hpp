@@ -135,6 +135,9 @@ class SolarWindDataMissing : public std::runtime_error {
 std::string default_omni_dir();
 // The data folder: `option` if not empty, else $VES_OMNI_DIR if set, else default_omni_dir().
 std::string resolve_omni_dir(const std::string& option);
+// `dir` as descriptions show it (no absolute path of this machine): as given when relative,
+// relative to the working directory when inside it, else ".../<folder name>".
+std::string omni_dir_label(const std::string& dir);
 // The files holding `year` in `dir`: omni_minYYYY.asc if present, else the monthly CSV exports
 // OMNI_HIGH_RES_1min_YYYYMM.csv found (sorted); empty if none.
 std::vector<std::string> omni_files_for_year(const std::string& dir, int year);

@@ -164,6 +164,11 @@ TEST(SolarWind, FactoryReadsYearlyFilesFromTheDataFolder) {
   EXPECT_NEAR(s.density_m3, 6e6 / 2.25, 1e-3);
   EXPECT_TRUE(wind->sample(20 * 60.0).filled);  // 00:30 was a fill value
   EXPECT_NE(wind->description().find("realsw=true"), std::string::npos);
+  // The description names the folder without this machine's absolute (temporary) path.
+  EXPECT_EQ(wind->description().find(dir.string()), std::string::npos) << wind->description();
+  EXPECT_NE(wind->description().find("OMNI files in .../" + dir.filename().string()),
+            std::string::npos)
+      << wind->description();
   // A run into 2002 without that file stops, unless missing years may be filled.
   options.duration_s = 400.0 * 86400.0;
   EXPECT_THROW(make_solar_wind(options), SolarWindDataMissing);
@@ -266,6 +271,16 @@ TEST(DownloadOmniScript, CachesAndVerifiesChecksumsAgainstAFileMirror) {
   const ScriptRun missing = run(env + kScript + " --dir " + data.string() + " 1998");
   EXPECT_NE(missing.status, 0);
   EXPECT_NE(missing.output.find("could not download"), std::string::npos) << missing.output;
+}
+
+TEST(SolarWind, DataFolderLabelHasNoAbsolutePathOfThisMachine) {
+  namespace fs = std::filesystem;
+  EXPECT_EQ(omni_dir_label("../shared/data/omni/2020"), "../shared/data/omni/2020");  // as given
+  EXPECT_EQ(omni_dir_label("data/./omni/"), "data/omni/");
+  const fs::path cwd = fs::current_path();
+  EXPECT_EQ(omni_dir_label((cwd / "omni" / "2020").string()), "omni/2020");  // inside the cwd
+  EXPECT_EQ(omni_dir_label("/tmp/vexp/omni"), ".../omni");                   // elsewhere
+  EXPECT_EQ(omni_dir_label("/tmp/vexp/omni/"), ".../omni");
 }
 
 }  // namespace
