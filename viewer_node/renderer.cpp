@@ -452,23 +452,28 @@ void Renderer::draw_top_texts(const ViewerModel& model, const HudLayout& layout)
   text(x, y, buf);
 
   // Top middle: the info string (vesSetInfoString) and the write_message text.
-  // Long lines wrap to the column; what does not fit the top band is left out.
+  // Long lines wrap to the column. The message (what the flight software is doing now) keeps
+  // its lines; the info string gets the lines left above it, and what does not fit is left out.
   y = layout.top_middle_text.y1 - 14;
   const double xm = layout.top_middle_text.x_mid();
   const double column_px = layout.top_middle_text.width() - 8;
   const double y_last = layout.top_middle_text.y0 + 4;
-  auto draw_block = [&](const std::string& block) {
+  const std::size_t band_lines =
+      y < y_last ? 0 : static_cast<std::size_t>((y - y_last) / kLine_px) + 1;
+  auto wrapped = [&](const std::string& block) {
+    std::vector<std::string> pieces;
     for (const auto& line : split_lines(block))
-      for (const auto& piece : wrap(line, column_px)) {
-        if (y < y_last) return;
-        text_centred(xm, y, piece);
-        y -= kLine_px;
-      }
+      for (auto& piece : wrap(line, column_px)) pieces.push_back(std::move(piece));
+    return pieces;
   };
+  const std::vector<std::string> info = have ? wrapped(s.info) : std::vector<std::string>{};
+  const std::vector<std::string> message = have ? wrapped(s.message) : std::vector<std::string>{};
+  const std::size_t message_lines = std::min(message.size(), band_lines);
+  const std::size_t info_lines = std::min(info.size(), band_lines - message_lines);
   colour(colours::kInfoText);
-  if (have) draw_block(s.info);
+  for (std::size_t i = 0; i < info_lines; ++i, y -= kLine_px) text_centred(xm, y, info[i]);
   colour(colours::kMessageText);
-  if (have && !s.message.empty()) draw_block(s.message);
+  for (std::size_t i = 0; i < message_lines; ++i, y -= kLine_px) text_centred(xm, y, message[i]);
 
   // Top right: delta-v, gun voltage (the chart is drawn next to them).
   y = layout.top_right_text.y1 - 14;

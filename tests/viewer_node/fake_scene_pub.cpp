@@ -12,6 +12,7 @@
 //   --incremental               send only history samples newer than the last Scene
 //   --record-frames on|off      the Scene's record_frames (the sim option; default off)
 //   --fog on|off                the Scene's fog (the sim option; default on)
+//   --info TEXT                 the Scene's info string instead of the demo's
 // Prints "request KEY" for every UserRequest, and at exit "published N" and the mean/max time of
 // one Scene write (what publishing costs the sim, with and without viewers attached).
 #include <unistd.h>
@@ -21,6 +22,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -53,6 +55,7 @@ int main(int argc, char** argv) {
   bool incremental = false;
   const ves::SceneData defaults;
   bool record_frames = defaults.record_frames, fog = defaults.fog;
+  std::optional<std::string> info;  // --info
   auto on_off = [](const std::string& v, bool& out) {
     if (v != "on" && v != "off") return false;
     out = v == "on";
@@ -79,6 +82,8 @@ int main(int argc, char** argv) {
       incremental = true;
     else if (a == "--record-frames" && has_value && on_off(argv[i + 1], record_frames))
       ++i;
+    else if (a == "--info" && has_value)
+      info = argv[++i];
     else if (a == "--fog" && has_value && on_off(argv[i + 1], fog))
       ++i;
     else
@@ -131,6 +136,7 @@ int main(int argc, char** argv) {
                                                      : ves::viewer::make_rig_scene(rig, sim_t);
     snap.data.record_frames = record_frames;
     snap.data.fog = fog;
+    if (info) snap.data.info = *info;
     if (!mode_line.empty()) snap.data.info += "\nkeys used by the sim: " + mode_line;
     if (incremental) {
       auto& h = snap.data.solar_wind_history;

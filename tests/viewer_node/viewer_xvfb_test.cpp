@@ -294,6 +294,22 @@ TEST_F(ViewerXvfb, RigPanelsAndHudAreDrawnWhereTheyBelong) {
   EXPECT_EQ(count(img, layout_.status_box, colours::kStatusWarn), 0);
 }
 
+// A long info string (a real-wind description wraps to 5 lines) never pushes the flight
+// software's message out of the top band: the message keeps its lines, the info gets the rest.
+TEST_F(ViewerXvfb, MessageStaysVisibleUnderALongInfoString) {
+  std::string info;
+  for (int i = 0; i < 12; ++i)
+    info += "a long info line that fills the whole column of the top band ";
+  start_publisher(165, {"--scene", "rig", "--info", info});
+  const std::string shot = path("long_info.ppm");
+  std::string out;
+  ASSERT_EQ(run_viewer(165, {"--no-fog", "--screenshot", shot, "--exit-after", "5"}, &out), 0)
+      << out;
+  const Image img = read_image(shot);
+  EXPECT_GT(count(img, layout_.top_middle_text, colours::kInfoText), 100);
+  EXPECT_GT(count(img, layout_.top_middle_text, colours::kMessageText), 100);
+}
+
 TEST_F(ViewerXvfb, KeyHTogglesHelpOverlayAndDimsTheRest) {
   start_publisher(212, {"--scene", "rig"});
   const std::string plain = path("plain.ppm"), help = path("help.ppm");
