@@ -462,12 +462,12 @@ void Renderer::draw_top_texts(const ViewerModel& model, const HudLayout& layout)
       y < y_last ? 0 : static_cast<std::size_t>((y - y_last) / kLine_px) + 1;
   auto wrapped = [&](const std::string& block) {
     std::vector<std::string> pieces;
+    if (!have || block.empty()) return pieces;  // no line at all, not an empty one
     for (const auto& line : split_lines(block))
       for (auto& piece : wrap(line, column_px)) pieces.push_back(std::move(piece));
     return pieces;
   };
-  const std::vector<std::string> info = have ? wrapped(s.info) : std::vector<std::string>{};
-  const std::vector<std::string> message = have ? wrapped(s.message) : std::vector<std::string>{};
+  const std::vector<std::string> info = wrapped(s.info), message = wrapped(s.message);
   const std::size_t message_lines = std::min(message.size(), band_lines);
   const std::size_t info_lines = std::min(info.size(), band_lines - message_lines);
   colour(colours::kInfoText);
