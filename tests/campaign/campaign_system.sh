@@ -126,6 +126,8 @@ case $scenario in
 
   slurm16)
     command -v slurmctld > /dev/null || { echo "SKIP: Slurm not installed (scripts/install-deps)"; exit 0; }
+    # A root without /sys (e.g. a bare chroot) has no CPU topology for slurmd's hwloc.
+    [ -d /sys/devices/system/cpu ] || { echo "SKIP: no /sys/devices/system/cpu: slurmd cannot run here"; exit 0; }
     cd "$work/c16" 2>/dev/null || fail "no $work/c16: run campaign_system_local16 first (fixture)"
     [ -f reference_summary.csv ] || fail "no local summary from campaign_system_local16"
     cluster=$work/slurm_$$
