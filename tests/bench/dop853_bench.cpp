@@ -19,8 +19,11 @@ void report(benchmark::State& state, double steps, double evaluations) {
       benchmark::Counter(evaluations, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void BM_Dop853ArenstorfTol1e10(benchmark::State& state) {
-  ves::test::Arenstorf problem;
+// Integrates `problem` from y0 over [0, t_end] at rtol = atol = 1e-10 once per iteration and
+// reports the cost per step and per evaluation; returns the steps of all iterations.
+template <typename Problem>
+double integrate_tol1e10(benchmark::State& state, Problem problem, const std::vector<double>& y0,
+                         double t_end) {
   ves::Dop853Options options;
   options.rtol = 1e-10;
   options.atol = 1e-10;
@@ -28,34 +31,26 @@ void BM_Dop853ArenstorfTol1e10(benchmark::State& state) {
   double steps = 0, evaluations = 0;
   for (auto _ : state) {
     integrator.reset();
-    std::vector<double> y = ves::test::arenstorf_y0();
+    std::vector<double> y = y0;
     double t = 0.0;
-    integrator.advance_to(problem, t, y.data(), ves::test::kArenstorfPeriod);
+    integrator.advance_to(problem, t, y.data(), t_end);
     benchmark::DoNotOptimize(y.data());
     steps += static_cast<double>(integrator.counters().n_steps);
     evaluations += static_cast<double>(integrator.counters().n_function_evals);
   }
   report(state, steps, evaluations);
+  return steps;
+}
+
+void BM_Dop853ArenstorfTol1e10(benchmark::State& state) {
+  integrate_tol1e10(state, ves::test::Arenstorf{}, ves::test::arenstorf_y0(),
+                    ves::test::kArenstorfPeriod);
 }
 BENCHMARK(BM_Dop853ArenstorfTol1e10);
 
 void BM_Dop853PleiadesTol1e10(benchmark::State& state) {
-  ves::test::Pleiades problem;
-  ves::Dop853Options options;
-  options.rtol = 1e-10;
-  options.atol = 1e-10;
-  ves::Dop853 integrator(options);
-  double steps = 0, evaluations = 0;
-  for (auto _ : state) {
-    integrator.reset();
-    std::vector<double> y = ves::test::pleiades_y0();
-    double t = 0.0;
-    integrator.advance_to(problem, t, y.data(), ves::test::kPleiadesEnd);
-    benchmark::DoNotOptimize(y.data());
-    steps += static_cast<double>(integrator.counters().n_steps);
-    evaluations += static_cast<double>(integrator.counters().n_function_evals);
-  }
-  report(state, steps, evaluations);
+  const double steps = integrate_tol1e10(state, ves::test::Pleiades{}, ves::test::pleiades_y0(),
+                                         ves::test::kPleiadesEnd);
   state.counters["steps"] = steps / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_Dop853PleiadesTol1e10);
